@@ -112,10 +112,10 @@ def run_job(job: Job) -> dict[str, Any]:
     """Run one job; always returns a summary row (errors included). Worker side."""
     from linefollow_sim.controller.mapping import MappingNavigator, MappingParams  # noqa: PLC0415
     from linefollow_sim.controller.mission import MissionParams  # noqa: PLC0415
+    from linefollow_sim.evaluation.report import build_report  # noqa: PLC0415
     from linefollow_sim.maze import load_maze  # noqa: PLC0415
-    from linefollow_sim.report import build_report  # noqa: PLC0415
     from linefollow_sim.robot.params import RobotParams  # noqa: PLC0415
-    from linefollow_sim.run import SimParams, simulate  # noqa: PLC0415
+    from linefollow_sim.sim.loop import SimParams, simulate  # noqa: PLC0415
     from linefollow_sim.toml_params import replace_path  # noqa: PLC0415
 
     row: dict[str, Any] = {
@@ -163,7 +163,7 @@ def run_job(job: Job) -> dict[str, Any]:
 
 
 def _write_row(runs_dir: Path, row: dict[str, Any]) -> None:
-    from linefollow_sim.report import write_json  # noqa: PLC0415
+    from linefollow_sim.evaluation.report import write_json  # noqa: PLC0415
 
     write_json(runs_dir / f"{row['job']}.json", row)
 
@@ -305,7 +305,7 @@ def format_aggregate(agg: dict[str, dict[str, dict[str, float]]]) -> str:
 
 
 def write_summaries(out: Path, rows: list[dict[str, Any]]) -> None:
-    from linefollow_sim.report import write_json  # noqa: PLC0415
+    from linefollow_sim.evaluation.report import write_json  # noqa: PLC0415
 
     agg = aggregate(rows)
     write_json(out / "summary.json", {"runs": rows, "aggregate": agg})

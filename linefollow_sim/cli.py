@@ -17,20 +17,20 @@ from linefollow_sim.controller.mapping import MappingNavigator, MappingParams
 from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.controller.navigation import HandRuleNavigator, Navigator
 from linefollow_sim.controller.preference import PreferenceNavigator
-from linefollow_sim.distance_experiment import (
+from linefollow_sim.errors import InputError, ParamsError
+from linefollow_sim.evaluation.map_grading import fig3_table
+from linefollow_sim.evaluation.report import build_report, write_json
+from linefollow_sim.experiments.distance import (
     CALIBRATION_LENGTHS_M,
     calibrate,
     distance_table,
     format_table,
     write_calibration_toml,
 )
-from linefollow_sim.errors import InputError, ParamsError
-from linefollow_sim.map_grading import fig3_table
 from linefollow_sim.maze import load_maze
 from linefollow_sim.maze.generate import generate_mapping, junction_count, write_maze_toml
-from linefollow_sim.report import build_report, write_json
 from linefollow_sim.robot.params import RobotParams, load_robot_params
-from linefollow_sim.run import SimParams, simulate
+from linefollow_sim.sim.loop import SimParams, simulate
 from linefollow_sim.toml_params import load_params
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2

@@ -27,7 +27,7 @@ import json, resource, sys, time
 from linefollow_sim.maze.generate import generate, junction_count
 from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.floor import rasterise
-from linefollow_sim.run import simulate
+from linefollow_sim.sim.loop import simulate
 cols, rows, loops = (float(v) for v in sys.argv[1:4])
 maze = generate(int(cols), int(rows), loops, 1)
 t0 = time.perf_counter()
@@ -49,7 +49,7 @@ def bench_rtf(repeat: int) -> None:
     from linefollow_sim.floor import rasterise
     from linefollow_sim.maze import load_maze
     from linefollow_sim.maze.generate import generate
-    from linefollow_sim.run import simulate
+    from linefollow_sim.sim.loop import simulate
 
     cases = [
         ("corners.toml, bang-bang", load_maze(ROOT / "mazes" / "corners.toml"), "bangbang"),

@@ -15,11 +15,11 @@ from dataclasses import replace
 
 from linefollow_sim.controller.mapping import MappingNavigator, MappingParams
 from linefollow_sim.controller.mission import MissionParams
-from linefollow_sim.distance_experiment import calibrate
+from linefollow_sim.evaluation.report import build_report
+from linefollow_sim.experiments.distance import calibrate
 from linefollow_sim.maze.generate import generate, junction_count
-from linefollow_sim.report import build_report
 from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.run import SimParams, simulate
+from linefollow_sim.sim.loop import SimParams, simulate
 
 ESTIMATORS = ("raw", "eq2", "eq8", "odometry")
 

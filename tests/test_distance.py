@@ -20,7 +20,7 @@ from linefollow_sim.controller.distance import (
     odometry_projection_m,
 )
 from linefollow_sim.controller.segments import Segment
-from linefollow_sim.distance_experiment import fit_calibration
+from linefollow_sim.experiments.distance import fit_calibration
 
 CAL = DistanceCalibration(
     c_left=0.98,

@@ -11,7 +11,7 @@ from linefollow_sim.controller.follow import PidParams
 from linefollow_sim.controller.kalman import LineKalman
 from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.maze import load_maze
-from linefollow_sim.run import simulate
+from linefollow_sim.sim.loop import simulate
 from tests.conftest import MAZES
 
 

@@ -9,12 +9,12 @@ from hypothesis import strategies as st
 from linefollow_sim.controller.mapping import MappingNavigator, MappingParams, absolute
 from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.controller.navigation import STOP_HERE, Arrival
-from linefollow_sim.grading import true_ways
+from linefollow_sim.evaluation.grading import true_ways
+from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.maze import load_maze
 from linefollow_sim.maze.model import DIRECTION_VECTORS
-from linefollow_sim.report import build_report
 from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.run import SimParams, simulate
+from linefollow_sim.sim.loop import SimParams, simulate
 from tests.conftest import MAZES
 
 FIG2_SEQUENCE = ["S", "A", "E", "D", "G", "D", "C", "A", "B", "A", "E", "F"]

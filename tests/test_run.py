@@ -9,7 +9,7 @@ import pytest
 from linefollow_sim.cli import main
 from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.maze import load_maze
-from linefollow_sim.run import simulate
+from linefollow_sim.sim.loop import simulate
 from tests.conftest import MAZES
 
 
@@ -90,9 +90,9 @@ def test_grading_reaches_dead_ends_of_a_robot_with_a_long_sensor_offset():
     """With the array 6 cm ahead the axle stops well short of a dead end: here the mapping
     ends at X2 and the robot stops 4-5 cm before it (found by a batch sweep)."""
     from linefollow_sim.controller.follow import PidParams
-    from linefollow_sim.report import build_report
+    from linefollow_sim.evaluation.report import build_report
     from linefollow_sim.robot.params import IRArrayParams, RobotParams
-    from linefollow_sim.run import SimParams
+    from linefollow_sim.sim.loop import SimParams
 
     robot = RobotParams(ir=IRArrayParams(forward_offset_m=0.06))
     maze = load_maze(MAZES / "paper_fig1.toml")

@@ -16,7 +16,7 @@ import numpy as np
 
 from linefollow_sim.floor import Floor
 from linefollow_sim.maze.model import Maze
-from linefollow_sim.runlog import STAGES, RunLog
+from linefollow_sim.sim.runlog import STAGES, RunLog
 
 MAX_SIDE_PX = 1600  # large mazes are drawn smaller
 FONT = cv2.FONT_HERSHEY_SIMPLEX

@@ -15,9 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
-from linefollow_sim.map_grading import to_maze_frame
+from linefollow_sim.evaluation.map_grading import to_maze_frame
 from linefollow_sim.maze.model import Maze
-from linefollow_sim.runlog import STAGES, RunLog
+from linefollow_sim.sim.runlog import STAGES, RunLog
 
 
 def write_telemetry_csv(path: Path, maze: Maze, log: RunLog) -> None:

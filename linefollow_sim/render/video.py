@@ -18,7 +18,7 @@ import numpy as np
 from linefollow_sim.maze.model import Maze
 from linefollow_sim.render.png import STAGE_BGR, Canvas, draw_maze_marks
 from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.runlog import STAGES, RunLog
+from linefollow_sim.sim.runlog import STAGES, RunLog
 
 FONT = cv2.FONT_HERSHEY_SIMPLEX
 MAX_SIDE_PX = 720

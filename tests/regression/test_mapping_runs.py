@@ -6,10 +6,10 @@ import pytest
 
 from linefollow_sim.controller.mapping import MappingNavigator, MappingParams
 from linefollow_sim.controller.mission import MissionParams
+from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.maze import load_maze
-from linefollow_sim.report import build_report
 from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.run import SimParams, simulate
+from linefollow_sim.sim.loop import SimParams, simulate
 from tests.conftest import MAZES
 
 pytestmark = pytest.mark.slow

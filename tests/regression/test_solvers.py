@@ -12,7 +12,7 @@ import pytest
 from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.controller.navigation import HandRuleNavigator
 from linefollow_sim.controller.preference import PreferenceNavigator
-from linefollow_sim.grading import grade_junctions, route_length_m, stage_route
+from linefollow_sim.evaluation.grading import grade_junctions, route_length_m, stage_route
 from linefollow_sim.maze import load_maze
 from tests.conftest import MAZES
 
@@ -27,7 +27,7 @@ _cache: dict = {}
 
 
 def _run(maze_name: str, navigator_kind: str, side: str, follower: str, seed: int):
-    from linefollow_sim.run import simulate
+    from linefollow_sim.sim.loop import simulate
 
     key = (maze_name, navigator_kind, side, follower, seed)
     if key not in _cache:

@@ -10,7 +10,7 @@ import pytest
 from linefollow_sim.cli import main
 from linefollow_sim.controller.distance import DistanceCalibration
 from linefollow_sim.controller.mission import MissionParams
-from linefollow_sim.distance_experiment import (
+from linefollow_sim.experiments.distance import (
     distance_table,
     free_run_speed_ratio,
     line_maze,

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from linefollow_sim.maze.model import Maze, direction_number
-from linefollow_sim.run import RunResult
+from linefollow_sim.sim.loop import RunResult
 
 RELATIVE = {0: "straight", 1: "left", 3: "right"}  # (way - arrival) mod 4
 

@@ -49,7 +49,7 @@ from linefollow_sim.floor import rasterise
 from linefollow_sim.maze.model import Maze
 from linefollow_sim.robot.params import RobotParams
 from linefollow_sim.robot.world import World
-from linefollow_sim.run import SimParams, simulate
+from linefollow_sim.sim.loop import SimParams, simulate
 
 TABLE_ESTIMATORS = ("raw", "eq2", "eq8", "odometry")
 CALIBRATION_LENGTHS_M = (0.12, 0.2, 0.35, 0.5, 0.7, 0.9, 1.2)

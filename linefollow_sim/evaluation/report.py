@@ -31,11 +31,11 @@ from linefollow_sim import __version__
 from linefollow_sim.controller.distance import ESTIMATORS, estimate_m
 from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.controller.segments import Segment
-from linefollow_sim.grading import GradingParams, grade_junctions, segment_truth
-from linefollow_sim.map_grading import grade_map, map_in_maze_frame
+from linefollow_sim.evaluation.grading import GradingParams, grade_junctions, segment_truth
+from linefollow_sim.evaluation.map_grading import grade_map, map_in_maze_frame
 from linefollow_sim.maze.model import Maze
 from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.run import RunResult, SimParams
+from linefollow_sim.sim.loop import RunResult, SimParams
 
 SCHEMA_VERSION = 1
 

@@ -29,7 +29,7 @@ from linefollow_sim.floor import Floor, rasterise
 from linefollow_sim.maze.model import Maze
 from linefollow_sim.robot.params import RobotParams
 from linefollow_sim.robot.world import World
-from linefollow_sim.runlog import STAGES, RunLog
+from linefollow_sim.sim.runlog import STAGES, RunLog
 
 
 @dataclass(frozen=True, slots=True)
