@@ -1,8 +1,9 @@
 """Many runs: every maze x seed x parameter combination, on a process pool or Dask.
 
-A job is one ``run`` (mapping by default) with parameter overrides given as dotted keys:
-``robot.motor.speed_mismatch`` (RobotParams), ``controller.follower`` (MissionParams),
-``mapping.objective`` (MappingParams). Each finished job is written at once to
+A job is one ``run`` (the built-in mapping by default, or the firmware and files the
+batch names) with parameter overrides given as dotted keys: ``robot.motor.speed_mismatch``
+(RobotParams), ``controller.follower`` (MissionParams), ``mapping.objective``
+(MappingParams), ``sim.max_time_s`` (SimParams). Each finished job is written at once to
 ``DIR/runs/<job id>.json``, so an interrupted batch loses nothing and ``resume`` runs only
 what is missing (or crashed). A run that fails, raises or whose worker dies is a row with
 its error, never a lost batch. The summary (``summary.csv``, ``summary.json``) and the
@@ -19,11 +20,12 @@ import json
 import time
 import traceback
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 from linefollow_sim.errors import ParamsError
+from linefollow_sim.options import OVERRIDE_ROOTS, RunOptions
 
 SUMMARY_FIELDS = (
     "job",
@@ -44,13 +46,41 @@ SUMMARY_FIELDS = (
 
 @dataclass(frozen=True)
 class Job:
-    maze: str  # path of the maze file
-    seed: int
-    overrides: tuple[tuple[str, Any], ...] = ()
+    """One run of a batch: the batch's base options with this maze, seed and overrides."""
+
+    options: RunOptions
+
+    @property
+    def maze(self) -> str:
+        return str(self.options.maze)
+
+    @property
+    def seed(self) -> int:
+        return self.options.seed
+
+    @property
+    def overrides(self) -> tuple[tuple[str, Any], ...]:
+        return self.options.overrides
 
     @property
     def ident(self) -> str:
-        key = json.dumps([self.maze, self.seed, list(self.overrides)], sort_keys=True)
+        o = self.options
+        files = [
+            str(v) if v else ""
+            for v in (o.robot_file, o.controller_file, o.calibration_file, o.firmware_params_file)
+        ]
+        key = json.dumps(
+            [
+                self.maze,
+                self.seed,
+                list(self.overrides),
+                o.firmware,
+                o.navigator,
+                files,
+                list(o.settings),
+            ],
+            sort_keys=True,
+        )
         return hashlib.sha1(key.encode()).hexdigest()[:12]
 
 
@@ -75,18 +105,26 @@ def parse_sets(items: Iterable[str]) -> list[tuple[str, list[Any]]]:
         key = key.strip()
         if not sep or not values:
             raise ParamsError(f"--set {item!r}: expected key=value[,value...]")
-        if key.split(".")[0] not in ("robot", "controller", "mapping"):
-            raise ParamsError(f"--set {key!r}: keys start with robot., controller. or mapping.")
+        if key.split(".")[0] not in OVERRIDE_ROOTS:
+            raise ParamsError(
+                f"--set {key!r}: keys start with {', '.join(r + '.' for r in OVERRIDE_ROOTS)}"
+            )
         out.append((key, [parse_value(v) for v in values.split(",")]))
     return out
 
 
-def make_jobs(mazes: list[Path], seeds: int, sets: list[tuple[str, list[Any]]]) -> list[Job]:
+def make_jobs(
+    mazes: list[Path],
+    seeds: int,
+    sets: list[tuple[str, list[Any]]],
+    base: RunOptions | None = None,
+) -> list[Job]:
     """The full product of mazes, seeds 0..seeds-1 and every --set combination."""
+    base = base or RunOptions(maze=Path("."))
     keys = [k for k, _ in sets]
     combos = list(itertools.product(*(v for _, v in sets))) or [()]
     return [
-        Job(str(maze), seed, tuple(zip(keys, combo)))
+        Job(replace(base, maze=Path(maze), seed=seed, overrides=tuple(zip(keys, combo))))
         for maze in mazes
         for combo in combos
         for seed in range(seeds)
@@ -110,13 +148,9 @@ def expand_mazes(paths: list[Path]) -> list[Path]:
 
 def run_job(job: Job) -> dict[str, Any]:
     """Run one job; always returns a summary row (errors included). Worker side."""
-    from linefollow_sim.controller.mapping import MappingNavigator, MappingParams  # noqa: PLC0415
-    from linefollow_sim.controller.mission import MissionParams  # noqa: PLC0415
     from linefollow_sim.evaluation.report import build_report  # noqa: PLC0415
-    from linefollow_sim.maze import load_maze  # noqa: PLC0415
-    from linefollow_sim.robot.params import RobotParams  # noqa: PLC0415
-    from linefollow_sim.sim.loop import SimParams, simulate  # noqa: PLC0415
-    from linefollow_sim.toml_params import replace_path  # noqa: PLC0415
+    from linefollow_sim.options import build_spec  # noqa: PLC0415
+    from linefollow_sim.sim.loop import simulate  # noqa: PLC0415
 
     row: dict[str, Any] = {
         "job": job.ident,
@@ -126,20 +160,10 @@ def run_job(job: Job) -> dict[str, Any]:
     }
     t0 = time.perf_counter()
     try:
-        maze = load_maze(job.maze)
-        row["maze"] = maze.name
-        robot, mission, mapping = RobotParams(), MissionParams(), MappingParams()
-        for key, value in job.overrides:
-            head, _, rest = key.partition(".")
-            if head == "robot":
-                robot = replace_path(robot, rest, value)
-            elif head == "controller":
-                mission = replace_path(mission, rest, value)
-            else:
-                mapping = replace_path(mapping, rest, value)
-        sim = SimParams()
-        result = simulate(maze, robot, mission, MappingNavigator(mapping), job.seed, sim)
-        report = build_report(result, maze, job.seed, robot, mission, sim)
+        spec = build_spec(job.options)
+        row["maze"] = spec.maze.name
+        result = simulate(spec)
+        report = build_report(result)
         truth = report.get("truth") or {}
         row.update(
             status=report["status"],

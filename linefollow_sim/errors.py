@@ -1,4 +1,4 @@
-"""Errors that mean "bad input": the CLI turns them into a message and exit code 2."""
+"""The project's errors. ``InputError`` means bad input: the CLI prints it and exits 2."""
 
 
 class InputError(Exception):
@@ -6,8 +6,12 @@ class InputError(Exception):
 
 
 class MazeFormatError(InputError):
-    """A maze file is malformed or describes a maze outside format v1."""
+    """A maze file is malformed or describes a maze outside the format."""
 
 
 class ParamsError(InputError):
     """A parameter (robot, controller, run) file or value is invalid."""
+
+
+class FirmwareError(InputError):
+    """A firmware cannot be loaded (no such file, no such class, it does not import)."""

@@ -1,71 +1,195 @@
-"""Load frozen parameter dataclasses from TOML tables, rejecting unknown keys.
+"""Parameter tables: load them from TOML, check every value, describe every key.
 
-Nested dataclass fields map to TOML sub-tables. Numbers are checked against the field's
-declared type (``float`` accepts integers; ``bool`` is not an ``int`` here).
+Two kinds of parameter classes share one loader:
+
+- simulator-side frozen dataclasses (robot physics, simulation), whose fields carry
+  ``metadata`` (``unit``, ``doc``, ``lo``, ``hi``, ``choices``, ``source``);
+- firmware-side :class:`~linefollow_sim.controller.params.Params` subclasses (plain Python
+  for MicroPython), whose ``FIELDS`` say the same.
+
+Nested classes map to TOML sub-tables. Unknown keys are errors, numbers must be finite and
+in range; every error names the file, the table and the key.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 import typing
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
+from linefollow_sim.controller.params import Params
 from linefollow_sim.errors import ParamsError
 
 T = TypeVar("T")
+MAX_FILE_BYTES = 1_000_000  # a parameter or maze file is text of a few kB
+
+
+@dataclass(frozen=True)
+class FieldInfo:
+    """One key of a parameter table, whichever kind of class declares it."""
+
+    name: str
+    kind: str  # float | int | bool | str | table | floats (tuple of floats) | optional float
+    default: Any
+    unit: str = ""
+    doc: str = ""
+    lo: float | None = None
+    hi: float | None = None
+    choices: tuple | None = None
+    nested: type | None = None  # the sub-table's class
+    optional: bool = False  # absent means None
+    source: str = ""  # the part a default comes from
 
 
 def read_toml(path: Path, error: type[Exception] = ParamsError) -> dict[str, Any]:
-    """Read a TOML file; syntax errors and unreadable files become ``error`` naming the file."""
+    """Read a TOML file; unreadable, oversized or malformed files become ``error``."""
     try:
-        with open(path, "rb") as f:
-            return tomllib.load(f)
-    except FileNotFoundError:
-        raise error(f"{path}: no such file") from None
+        if not path.is_file():
+            if path.exists():
+                raise error(f"{path}: not a regular file")
+            raise error(f"{path}: no such file")
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise error(f"{path}: larger than {MAX_FILE_BYTES // 1000} kB, not a parameter file")
+        raw = path.read_bytes()
     except OSError as exc:
-        raise error(f"{path}: cannot read: {exc.strerror}") from None
+        raise error(f"{path}: cannot read: {exc.strerror or exc}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise error(f"{path}: not UTF-8 text (byte {exc.start})") from None
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         # tomllib's message already carries "(at line L, column C)".
         raise error(f"{path}: TOML syntax error: {exc}") from None
+    except ValueError as exc:  # e.g. integers too long to convert
+        raise error(f"{path}: {exc}") from None
 
 
-def _check_value(value: Any, hint: Any, where: str) -> Any:
-    if hint is float:
+def fields_of(cls: type) -> list[FieldInfo]:
+    """The keys of a parameter class, in declaration order."""
+    if isinstance(cls, type) and issubclass(cls, Params):
+        out = []
+        for p in cls.FIELDS:
+            kind = p.kind()
+            out.append(
+                FieldInfo(
+                    p.name,
+                    "table" if kind == "params" else kind,
+                    p.fresh_default(),
+                    p.unit,
+                    p.doc,
+                    p.lo,
+                    p.hi,
+                    p.choices,
+                    p.cls,
+                )
+            )
+        return out
+    hints = typing.get_type_hints(cls)
+    out = []
+    for f in dataclasses.fields(cls):  # type: ignore[arg-type]
+        hint = hints[f.name]
+        meta = f.metadata
+        default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
+        optional = False
+        args = typing.get_args(hint)
+        if args and type(None) in args:
+            optional = True
+            hint = next(a for a in args if a is not type(None))
+        nested = hint if dataclasses.is_dataclass(hint) else None
+        if nested is not None:
+            kind = "table"
+        elif typing.get_origin(hint) is tuple:
+            kind = "floats"
+        else:
+            kind = {float: "float", int: "int", bool: "bool", str: "str"}[hint]
+        out.append(
+            FieldInfo(
+                f.name,
+                kind,
+                default,
+                meta.get("unit", ""),
+                meta.get("doc", ""),
+                meta.get("lo"),
+                meta.get("hi"),
+                meta.get("choices"),
+                nested,  # type: ignore[arg-type]
+                optional,
+                meta.get("source", ""),
+            )
+        )
+    return out
+
+
+def _bounds(info: FieldInfo) -> str:
+    if info.choices is not None:
+        return "one of " + ", ".join(str(c) for c in info.choices)
+    parts = []
+    if info.lo is not None:
+        parts.append(f">= {info.lo:g}")
+    if info.hi is not None:
+        parts.append(f"<= {info.hi:g}")
+    return " and ".join(parts)
+
+
+def check_value(value: Any, info: FieldInfo, where: str) -> Any:
+    """``value`` as ``info``'s kind, or ParamsError naming ``where``."""
+    kind = info.kind
+    if value is None and info.optional:
+        return None
+    if kind in ("float", "int"):
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise ParamsError(f"{where}: expected a number, got {value!r}")
-        return float(value)
-    if hint is int:
-        if isinstance(value, bool) or not isinstance(value, int):
+            want = "an integer" if kind == "int" else "a number"
+            raise ParamsError(f"{where}: expected {want}, got {value!r}")
+        if kind == "int" and not isinstance(value, int):
             raise ParamsError(f"{where}: expected an integer, got {value!r}")
+        if kind == "float":
+            value = float(value)
+            if not math.isfinite(value):
+                raise ParamsError(f"{where}: must be a finite number, got {value!r}")
+        if (info.lo is not None and value < info.lo) or (info.hi is not None and value > info.hi):
+            raise ParamsError(f"{where}: must be {_bounds(info)}, got {value!r}")
         return value
-    if hint is bool:
+    if kind == "bool":
         if not isinstance(value, bool):
             raise ParamsError(f"{where}: expected true or false, got {value!r}")
         return value
-    if hint is str:
+    if kind == "str":
         if not isinstance(value, str):
             raise ParamsError(f"{where}: expected a string, got {value!r}")
+        if info.choices is not None and value not in info.choices:
+            raise ParamsError(f"{where}: must be {_bounds(info)}, got {value!r}")
         return value
-    origin = typing.get_origin(hint)
-    if origin is tuple:
-        args = typing.get_args(hint)
-        if not isinstance(value, list):
-            raise ParamsError(f"{where}: expected an array, got {value!r}")
-        item = args[0]
-        if len(args) == 2 and args[1] is Ellipsis:
-            return tuple(_check_value(v, item, f"{where}[{i}]") for i, v in enumerate(value))
-        if len(value) != len(args):
-            raise ParamsError(f"{where}: expected {len(args)} values, got {len(value)}")
-        return tuple(
-            _check_value(v, a, f"{where}[{i}]") for i, (v, a) in enumerate(zip(value, args))
-        )
-    raise ParamsError(f"{where}: unsupported parameter type {hint!r}")  # pragma: no cover
+    if kind == "floats":
+        if not isinstance(value, list | tuple):
+            raise ParamsError(f"{where}: expected an array of numbers, got {value!r}")
+        item = dataclasses.replace(info, kind="float", optional=False)
+        return tuple(check_value(v, item, f"{where}[{i}]") for i, v in enumerate(value))
+    raise ParamsError(f"{where}: unsupported parameter kind {kind!r}")  # pragma: no cover
 
 
-def from_mapping(cls: type[T], data: dict[str, Any], where: str, table: str = "") -> T:
-    """Build dataclass ``cls`` from ``data``; missing keys keep their defaults.
+def check_fields(obj: Any) -> None:
+    """Check every field of a simulator-side dataclass (its ``__post_init__`` calls this);
+    raises ValueError naming the field."""
+    for info in fields_of(type(obj)):
+        if info.kind == "table":
+            continue
+        value = getattr(obj, info.name)
+        try:
+            checked = check_value(value, info, info.name)
+        except ParamsError as exc:
+            raise ValueError(str(exc)) from None
+        if checked is not value and type(checked) is not type(value):
+            object.__setattr__(obj, info.name, checked)  # e.g. an int given for a float
+
+
+def from_mapping(cls: type[T], data: Any, where: str, table: str = "") -> T:
+    """Build parameter class ``cls`` from ``data``; missing keys keep their defaults.
 
     ``where`` names the source (a file path) and ``table`` the TOML table being read, so
     errors read like ``robot.toml: [motor] speed_mismatch: expected a number``.
@@ -73,26 +197,24 @@ def from_mapping(cls: type[T], data: dict[str, Any], where: str, table: str = ""
     here = f"{where}: [{table}]" if table else f"{where}:"
     if not isinstance(data, dict):
         raise ParamsError(f"{here} expected a table, got {data!r}")
-    hints = typing.get_type_hints(cls)
-    fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
-    unknown = sorted(set(data) - set(fields))
+    infos = {i.name: i for i in fields_of(cls)}
+    unknown = sorted(set(data) - set(infos))
     if unknown:
         raise ParamsError(
-            f"{here} unknown key(s) {', '.join(unknown)}; known keys: {', '.join(sorted(fields))}"
+            f"{here} unknown key(s) {', '.join(unknown)}; known keys: {', '.join(infos)}"
         )
     kwargs: dict[str, Any] = {}
     for name, value in data.items():
-        hint = hints[name]
-        if dataclasses.is_dataclass(hint):
+        info = infos[name]
+        if info.kind == "table":
             sub = f"{table}.{name}" if table else name
-            kwargs[name] = from_mapping(hint, value, where, sub)  # type: ignore[arg-type]
+            kwargs[name] = from_mapping(info.nested, value, where, sub)  # type: ignore[arg-type]
         else:
-            kwargs[name] = _check_value(value, hint, f"{here} {name}")
+            kwargs[name] = check_value(value, info, f"{here} {name}")
     try:
-        obj = cls(**kwargs)
+        return cls(**kwargs)
     except (ValueError, TypeError) as exc:
         raise ParamsError(f"{here} {exc}") from None
-    return obj
 
 
 def load_params(cls: type[T], path: Path) -> T:
@@ -100,20 +222,46 @@ def load_params(cls: type[T], path: Path) -> T:
     return from_mapping(cls, read_toml(path), str(path))
 
 
+def params_as_dict(obj: Any) -> dict[str, Any]:
+    """A parameter object as plain data (nested tables as dicts)."""
+    if isinstance(obj, Params):
+        return obj.as_dict()
+    out: dict[str, Any] = {}
+    for info in fields_of(type(obj)):
+        value = getattr(obj, info.name)
+        if info.kind == "table":
+            out[info.name] = params_as_dict(value)
+        elif isinstance(value, tuple):
+            out[info.name] = list(value)
+        else:
+            out[info.name] = value
+    return out
+
+
+def replace_fields(obj: T, **changes: Any) -> T:
+    """A copy of a parameter object of either kind with some fields changed."""
+    if isinstance(obj, Params):
+        return obj.replace(**changes)  # type: ignore[return-value]
+    return dataclasses.replace(obj, **changes)  # type: ignore[type-var]
+
+
 def replace_path(obj: T, dotted: str, value: Any) -> T:
-    """Return a copy of nested dataclass ``obj`` with field ``a.b.c`` set to ``value``."""
+    """A copy of nested parameters ``obj`` with field ``a.b.c`` set to ``value`` (checked)."""
     head, _, rest = dotted.partition(".")
-    names = {f.name for f in dataclasses.fields(obj)}  # type: ignore[arg-type]
-    if head not in names:
-        raise ParamsError(f"unknown parameter {dotted!r}; known: {', '.join(sorted(names))}")
+    infos = {i.name: i for i in fields_of(type(obj))}
+    if head not in infos:
+        raise ParamsError(f"unknown parameter {dotted!r}; known: {', '.join(infos)}")
+    info = infos[head]
     current = getattr(obj, head)
     if rest:
-        if not dataclasses.is_dataclass(current):
+        if info.kind != "table":
             raise ParamsError(f"parameter {head!r} has no field {rest!r}")
         new = replace_path(current, rest, value)
     else:
-        new = _check_value(value, typing.get_type_hints(type(obj))[head], dotted)
+        if info.kind == "table":
+            raise ParamsError(f"{dotted!r} is a table; set one of its keys ({dotted}.KEY)")
+        new = check_value(value, info, dotted)
     try:
-        return dataclasses.replace(obj, **{head: new})  # type: ignore[type-var]
+        return replace_fields(obj, **{head: new})
     except (ValueError, TypeError) as exc:
         raise ParamsError(f"{dotted}: {exc}") from None

@@ -25,14 +25,14 @@ SIZES = {10: (5, 5, 0.3), 30: (8, 8, 0.3), 100: (14, 14, 0.35), 300: (24, 24, 0.
 _CHILD = r"""
 import json, resource, sys, time
 from linefollow_sim.maze.generate import generate, junction_count
-from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.floor import rasterise
 from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import RunSpec
 cols, rows, loops = (float(v) for v in sys.argv[1:4])
 maze = generate(int(cols), int(rows), loops, 1)
 t0 = time.perf_counter()
 floor = rasterise(maze)
-result = simulate(maze, navigator=MappingNavigator(), seed=1, floor=floor)
+result = simulate(RunSpec(maze, seed=1), floor=floor)
 wall = time.perf_counter() - t0
 print(json.dumps({
     "junctions": junction_count(maze), "points": len(maze.points), "status": result.status,
@@ -44,12 +44,12 @@ print(json.dumps({
 
 
 def bench_rtf(repeat: int) -> None:
-    from linefollow_sim.controller.mapping import MappingNavigator
     from linefollow_sim.controller.mission import MissionParams
     from linefollow_sim.floor import rasterise
     from linefollow_sim.maze import load_maze
     from linefollow_sim.maze.generate import generate
     from linefollow_sim.sim.loop import simulate
+    from linefollow_sim.spec import FirmwareSpec, RunSpec
 
     cases = [
         ("corners.toml, bang-bang", load_maze(ROOT / "mazes" / "corners.toml"), "bangbang"),
@@ -62,13 +62,8 @@ def bench_rtf(repeat: int) -> None:
         best = 0.0
         for seed in range(repeat):
             t0 = time.perf_counter()
-            r = simulate(
-                maze,
-                mission=MissionParams(follower=follower),
-                navigator=MappingNavigator(),
-                seed=seed,
-                floor=floor,
-            )
+            spec = RunSpec(maze, firmware=FirmwareSpec(params=MissionParams(follower=follower)))
+            r = simulate(spec.replace(seed=seed), floor=floor)
             wall = time.perf_counter() - t0
             best = max(best, r.sim_time_s / wall)
         print(

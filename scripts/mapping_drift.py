@@ -11,15 +11,15 @@ Uses a calibration fitted once (as `linefollow-sim calibrate` would).
 from __future__ import annotations
 
 import argparse
-from dataclasses import replace
 
-from linefollow_sim.controller.mapping import MappingNavigator, MappingParams
+from linefollow_sim.controller.mapping import MappingParams
 from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.experiments.distance import calibrate
 from linefollow_sim.maze.generate import generate, junction_count
 from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.sim.loop import SimParams, simulate
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import FirmwareSpec, RunSpec
 
 ESTIMATORS = ("raw", "eq2", "eq8", "odometry")
 
@@ -33,7 +33,7 @@ def main() -> None:
     args = ap.parse_args()
     robot = RobotParams()
     mission = MissionParams(follower=args.follower)
-    mission = replace(mission, distance=calibrate(robot, mission))
+    mission = mission.replace(distance=calibrate(robot, mission))
     print(f"{'size':>5} {'junct':>5} {'estimator':>9} {'mode':>8} {'correct':>8} {'worst cm':>9}")
     for size in (int(v) for v in args.sizes.split(",")):
         for est in ESTIMATORS:
@@ -45,11 +45,11 @@ def main() -> None:
                 for seed in range(args.seeds):
                     maze = generate(size, size, args.loops, seed)
                     junctions.append(junction_count(maze))
-                    mp = replace(mission, distance_estimator=est)
-                    result = simulate(maze, robot, mp, MappingNavigator(params), seed=seed)
-                    report = build_report(result, maze, seed, robot, mp, SimParams())
+                    mp = mission.replace(distance_estimator=est, mapping=params)
+                    spec = RunSpec(maze, robot, FirmwareSpec(params=mp), seed=seed)
+                    report = build_report(simulate(spec))
                     truth = report.get("truth", {})
-                    ok += bool(result.status == "ok" and truth.get("map_correct"))
+                    ok += bool(report["status"] == "ok" and truth.get("map_correct"))
                     if truth.get("max_point_error_cm") is not None:
                         worst = max(worst, truth["max_point_error_cm"])
                 print(

@@ -21,3 +21,31 @@ def write_maze(tmp_path: Path):
         return path
 
     return _write
+
+
+def builtin_spec(maze, seed: int = 0, robot=None, **mission):
+    """A RunSpec of the built-in firmware with some MissionParams fields set."""
+    from linefollow_sim.controller.mission import MissionParams
+    from linefollow_sim.robot.params import RobotParams
+    from linefollow_sim.spec import FirmwareSpec, RunSpec
+
+    return RunSpec(
+        maze,
+        robot=robot or RobotParams(),
+        firmware=FirmwareSpec("builtin", MissionParams(**mission)),
+        seed=seed,
+    )
+
+
+def run_builtin(maze, seed: int = 0, robot=None, **mission):
+    """Simulate the built-in firmware (see builtin_spec)."""
+    from linefollow_sim.sim.loop import simulate
+
+    return simulate(builtin_spec(maze, seed, robot, **mission))
+
+
+def report_builtin(maze, seed: int = 0, robot=None, **mission) -> dict:
+    """The report of a built-in firmware run (see builtin_spec)."""
+    from linefollow_sim.evaluation.report import build_report
+
+    return build_report(run_builtin(maze, seed, robot, **mission))

@@ -7,15 +7,15 @@ import math
 import pytest
 
 from linefollow_sim.controller.calibration import SensorCalibration
+from linefollow_sim.controller.contract import Frame, RobotGeometry
 from linefollow_sim.controller.follow import (
     BangBangFollower,
     BangBangParams,
     PidFollower,
     PidParams,
 )
-from linefollow_sim.controller.frame import Frame, RobotGeometry
 from linefollow_sim.controller.line_sensor import LineSensor, dark_runs
-from linefollow_sim.controller.mission import _ramp
+from linefollow_sim.controller.mission.motion import ramp as _ramp
 from linefollow_sim.controller.odometry import Odometry
 
 G = RobotGeometry()
@@ -64,7 +64,7 @@ def test_calibration_maps_min_to_0_and_max_to_1000():
 
 def _frame(left_m: float, right_m: float, t: float = 0.0) -> Frame:
     per = G.metres_per_count
-    return Frame(t, (0,) * 8, round(left_m / per), round(right_m / per))
+    return Frame(t, (0,) * 8, round(left_m / per), round(right_m / per), False)
 
 
 def test_odometry_straight_and_in_place_rotation():

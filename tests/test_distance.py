@@ -85,7 +85,8 @@ def test_arc_equations_tend_to_the_linear_ones_for_matched_motors():
 def test_odometry_is_the_chord_or_a_projection():
     assert odometry_projection_m(0.3, 0.4) == pytest.approx(0.5)
     assert odometry_projection_m(0.3, 0.4, 0.0) == pytest.approx(0.3)
-    seg = Segment(-1, 0, left_m=0.51, right_m=0.52, dx_m=0.3, dy_m=0.4)
+    seg = Segment(-1, 0)
+    seg.left_m, seg.right_m, seg.dx_m, seg.dy_m = 0.51, 0.52, 0.3, 0.4
     assert estimate_m(seg, "raw", CAL) == pytest.approx(0.515)
     scaled = DistanceCalibration(odometry_scale=0.99)
     assert estimate_m(seg, "odometry", scaled) == pytest.approx(0.495)
@@ -106,7 +107,8 @@ def _synthetic(length: float, n_r: int, n_l: int, truth: dict) -> Segment:
     measured = length + lag
     w_left = (measured - f_l * n_r) / c_l + f_c * (n_r + n_l) + k * n_l
     w_right = (measured - f_l * n_l) / c_r + f_c * (n_r + n_l) + k * n_r
-    seg = Segment(-1, 0, left_m=w_left, right_m=w_right, n_right=n_r, n_left=n_l)
+    seg = Segment(-1, 0)
+    seg.left_m, seg.right_m, seg.n_right, seg.n_left = w_left, w_right, n_r, n_l
     seg.dx_m, seg.dy_m, seg.axis_rad = 0.0, measured / scale, math.pi / 2
     seg.left_rotations, seg.right_rotations = lefts, rights
     return seg

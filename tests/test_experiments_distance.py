@@ -66,7 +66,7 @@ def test_calibrate_then_distance_table_commands(tmp_path, capsys):
         == 0
     )
     data = tomllib.loads(cal_path.read_text())
-    assert set(data) == set(DistanceCalibration.__slots__)
+    assert set(data) == {p.name for p in DistanceCalibration.FIELDS}
     assert 0.98 < data["odometry_scale"] < 1.02 and 1.0 < data["speed_ratio"] < 1.06
     out_json = tmp_path / "table.json"
     assert (
@@ -99,4 +99,4 @@ def test_bad_lengths_are_a_usage_error(capsys):
     with pytest.raises(SystemExit) as info:
         main(["distance-table", "--lengths", "10,abc"])
     assert info.value.code == 2
-    assert "comma-separated lengths" in capsys.readouterr().err
+    assert "argument --lengths: expected a number, got 'abc'" in capsys.readouterr().err

@@ -9,10 +9,8 @@ import pytest
 
 from linefollow_sim.controller.follow import PidParams
 from linefollow_sim.controller.kalman import LineKalman
-from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.maze import load_maze
-from linefollow_sim.sim.loop import simulate
-from tests.conftest import MAZES
+from tests.conftest import MAZES, run_builtin
 
 
 def test_filter_reduces_noise_on_a_still_line():
@@ -38,6 +36,5 @@ def test_filter_tracks_a_ramp_and_its_rate():
 
 
 def test_pid_with_the_filter_drives_the_corners():
-    mission = MissionParams(follower="pid", pid=PidParams(kalman=True))
-    result = simulate(load_maze(MAZES / "corners.toml"), mission=mission, seed=3)
+    result = run_builtin(load_maze(MAZES / "corners.toml"), 3, pid=PidParams(kalman=True))
     assert result.status == "ok", result.reason

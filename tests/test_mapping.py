@@ -7,15 +7,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from linefollow_sim.controller.mapping import MappingNavigator, MappingParams, absolute
-from linefollow_sim.controller.mission import MissionParams
-from linefollow_sim.controller.navigation import STOP_HERE, Arrival
+from linefollow_sim.controller.navigation import STOP_HERE, arrival
 from linefollow_sim.evaluation.grading import true_ways
-from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.maze import load_maze
 from linefollow_sim.maze.model import DIRECTION_VECTORS
-from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.sim.loop import SimParams, simulate
-from tests.conftest import MAZES
+from tests.conftest import MAZES, report_builtin
 
 FIG2_SEQUENCE = ["S", "A", "E", "D", "G", "D", "C", "A", "B", "A", "E", "F"]
 
@@ -34,7 +30,7 @@ def _oracle_run(maze, nav: MappingNavigator, max_events: int = 200) -> list[str]
         here = nxt
         names.append(here)
         ways = frozenset(true_ways(maze, here, heading))
-        at = Arrival(0.0, 0.0, 0.0, 0.0, length, here == maze.goal)
+        at = arrival(0.0, 0.0, 0.0, 0.0, length, here == maze.goal)
         choice = nav.choose(ways, at)
         if choice == STOP_HERE:
             return names
@@ -92,10 +88,8 @@ def test_old_point_is_a_coordinate_match_within_the_tolerance():
 @pytest.mark.parametrize("follower", ["pid", "bangbang"])
 def test_fig2_in_simulation_maps_like_the_paper(follower):
     maze = load_maze(MAZES / "paper_fig2.toml")
-    mission = MissionParams(follower=follower)
-    result = simulate(maze, mission=mission, navigator=MappingNavigator(), seed=1)
-    report = build_report(result, maze, 1, RobotParams(), mission, SimParams())
-    assert result.status == "ok", result.reason
+    report = report_builtin(maze, 1, follower=follower)
+    assert report["status"] == "ok", report["reason"]
     truth = report["truth"]
     names = [truth["matches"][str(p)] for p in report["explore"]["points"]]
     assert names == FIG2_SEQUENCE

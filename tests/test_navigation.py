@@ -6,21 +6,22 @@ import math
 
 import pytest
 
+from linefollow_sim.controller.directions import heading_axis
 from linefollow_sim.controller.navigation import (
-    OUTSIDE_CLASS,
     Arrival,
     HandRuleNavigator,
     LoopGuard,
-    heading_axis,
+    arrival,
 )
 from linefollow_sim.controller.preference import PreferenceNavigator, reduce_direction
+from linefollow_sim.controller.vocab import OUTSIDE_CLASS
 
 L, S, R, B = "left", "straight", "right", "back"
 
 
 def _at(i: int, heading: float = math.pi / 2) -> Arrival:
     """A distinct place for every event (so the loop guard stays quiet)."""
-    return Arrival(float(i), 0.0, heading, float(i))
+    return arrival(float(i), 0.0, heading, float(i))
 
 
 def _drive(nav, sequence):
@@ -97,18 +98,18 @@ def test_back_below_the_start_is_outside_the_class():
 def test_loop_guard_trips_on_same_point_same_heading():
     guard = LoopGuard(tolerance_m=0.05)
     north, east = math.pi / 2, 0.0
-    assert not guard.repeated(Arrival(0.0, 0.5, north, 0.5))
-    assert not guard.repeated(Arrival(0.0, 0.5, east, 1.0))  # same point, other heading
-    assert not guard.repeated(Arrival(0.3, 0.5, north, 1.5))  # other point
-    assert guard.repeated(Arrival(0.02, 0.51, north + 0.1, 4.0))
+    assert not guard.repeated(arrival(0.0, 0.5, north, 0.5))
+    assert not guard.repeated(arrival(0.0, 0.5, east, 1.0))  # same point, other heading
+    assert not guard.repeated(arrival(0.3, 0.5, north, 1.5))  # other point
+    assert guard.repeated(arrival(0.02, 0.51, north + 0.1, 4.0))
     assert heading_axis(0.0) == 1 and heading_axis(math.pi / 2) == 2
     assert heading_axis(-math.pi / 2) == 4 and heading_axis(3.1) == 3
 
 
 def test_preference_stops_on_a_loop():
     nav = PreferenceNavigator("left")
-    nav.choose(frozenset({L, R}), Arrival(0.0, 0.5, math.pi / 2, 0.5))
-    nav.choose(frozenset({L, R}), Arrival(0.01, 0.5, math.pi / 2, 3.0))
+    nav.choose(frozenset({L, R}), arrival(0.0, 0.5, math.pi / 2, 0.5))
+    nav.choose(frozenset({L, R}), arrival(0.01, 0.5, math.pi / 2, 3.0))
     assert nav.failure == OUTSIDE_CLASS
 
 

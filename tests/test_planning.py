@@ -8,14 +8,19 @@ import random
 import networkx as nx
 import pytest
 
+from linefollow_sim.controller.directions import relative_turn
 from linefollow_sim.controller.planning import (
     TimeModel,
     astar,
     dijkstra,
     fastest_path,
     nearest,
-    relative_turn,
 )
+
+
+def _lists(graph: dict) -> dict:
+    """The planner's graph form (neighbour lists) of {a: {b: length}}."""
+    return {a: list(nbrs.items()) for a, nbrs in graph.items()}
 
 
 def _grid(seed: int, n: int = 6) -> tuple[dict, dict, dict]:
@@ -53,8 +58,8 @@ def test_dijkstra_and_astar_agree_with_networkx(seed):
     if not nx.has_path(g, 0, goal):
         pytest.skip("this random grid is disconnected")
     want = nx.shortest_path_length(g, 0, goal, weight="weight")
-    path, length = dijkstra(graph, 0, goal)
-    a_path, a_length = astar(graph, 0, goal, coords)
+    path, length = dijkstra(_lists(graph), 0, goal)
+    a_path, a_length = astar(_lists(graph), 0, goal, [coords[k] for k in sorted(coords)])
     assert length == pytest.approx(want) and a_length == pytest.approx(want)
     assert path[0] == 0 and path[-1] == goal
     assert sum(graph[a][b] for a, b in zip(path, path[1:])) == pytest.approx(want)
@@ -62,8 +67,8 @@ def test_dijkstra_and_astar_agree_with_networkx(seed):
 
 def test_nearest_finds_the_closest_wanted_point():
     graph = {0: {1: 1.0, 2: 5.0}, 1: {0: 1.0, 3: 1.0}, 2: {0: 5.0}, 3: {1: 1.0}}
-    assert nearest(graph, 0, {2, 3}) == ([0, 1, 3], 2.0)
-    assert nearest(graph, 0, set()) == ([], math.inf)
+    assert nearest(_lists(graph), 0, {2, 3}) == ([0, 1, 3], 2.0)
+    assert nearest(_lists(graph), 0, set()) == ([], math.inf)
 
 
 def test_relative_turns():
@@ -90,9 +95,11 @@ def test_fastest_path_avoids_turns_a_shorter_path_pays_for():
     edge(2, 3, 0.65, 3)
     edge(3, 4, 0.65, 2)
     edge(4, 5, 0.0001, 1)
-    model = TimeModel(cruise_mps=0.5, turn_s={"left": 0.6, "right": 0.6, "back": 1.0}, pass_s=0.1)
-    short, _ = dijkstra(graph, 0, 5)
-    fast, seconds = fastest_path(graph, heading, 0, 2, 5, model)
+    model = TimeModel()
+    model.cruise_mps, model.pass_s = 0.5, 0.1
+    model.turn_s = {"left": 0.6, "right": 0.6, "back": 1.0}
+    short, _ = dijkstra(_lists(graph), 0, 5)
+    fast, seconds = fastest_path(_lists(graph), heading, 0, 2, 5, model)
     assert short == [0, 1, 2, 3, 4, 5]
     assert fast == [0, 5]
     assert seconds == pytest.approx(3.0 / 0.5)

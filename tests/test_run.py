@@ -7,10 +7,10 @@ import json
 import pytest
 
 from linefollow_sim.cli import main
-from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.maze import load_maze
 from linefollow_sim.sim.loop import simulate
-from tests.conftest import MAZES
+from linefollow_sim.spec import FirmwareSpec, RunSpec
+from tests.conftest import MAZES, report_builtin, run_builtin
 
 
 @pytest.fixture(scope="module")
@@ -21,11 +21,11 @@ def corners():
 @pytest.mark.parametrize("follower", ["pid", "bangbang"])
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_corners_reaches_the_end_zone_taking_every_corner(corners, follower, seed):
-    result = simulate(corners, mission=MissionParams(follower=follower), seed=seed)
+    result = run_builtin(corners, seed, follower=follower)
     assert result.status == "ok", result.reason
     assert result.goal_reached
     for stage in ("explore", "fast"):
-        events = [e for e in result.controller["junctions"] if e["stage"] == stage]
+        events = [e for e in result.firmware["junctions"] if e["stage"] == stage]
         # The line turns right at A, left at B and C, right at D and E: five corners, no
         # more, then the end zone.
         assert [e["kind"] for e in events] == ["corner"] * 5 + ["goal"]
@@ -62,7 +62,7 @@ def test_a_robot_with_its_array_closer_to_the_axle_still_maps(tmp_path):
 
     robot = RobotParams(ir=IRArrayParams(forward_offset_m=0.03))
     maze = load_maze(MAZES / "paper_fig2.toml")
-    result = simulate(maze, robot=robot, seed=1)
+    result = run_builtin(maze, 1, robot)
     assert result.status == "ok", result.reason
 
 
@@ -80,27 +80,21 @@ def test_a_navigator_asking_for_a_way_that_is_not_there_loses_the_robot_not_the_
         def report(self):
             return {}
 
-    result = simulate(corners, navigator=Stubborn(), seed=0)
+    result = simulate(RunSpec(corners, firmware=FirmwareSpec(navigator=Stubborn)))
     assert result.status == "lost"
     assert "the navigator chose straight" in result.reason
-    assert result.controller["junctions"][-1]["choice"] == "straight"  # the event is kept
+    assert result.firmware["junctions"][-1]["choice"] == "straight"  # the event is kept
 
 
 def test_grading_reaches_dead_ends_of_a_robot_with_a_long_sensor_offset():
     """With the array 6 cm ahead the axle stops well short of a dead end: here the mapping
     ends at X2 and the robot stops 4-5 cm before it (found by a batch sweep)."""
     from linefollow_sim.controller.follow import PidParams
-    from linefollow_sim.evaluation.report import build_report
     from linefollow_sim.robot.params import IRArrayParams, RobotParams
-    from linefollow_sim.sim.loop import SimParams
 
     robot = RobotParams(ir=IRArrayParams(forward_offset_m=0.06))
     maze = load_maze(MAZES / "paper_fig1.toml")
-    mission = MissionParams(pid=PidParams(duty=0.6))
-    from linefollow_sim.controller.mapping import MappingNavigator
-
-    result = simulate(maze, robot=robot, mission=mission, navigator=MappingNavigator(), seed=0)
-    report = build_report(result, maze, 0, robot, mission, SimParams())
+    report = report_builtin(maze, 0, robot, pid=PidParams(duty=0.6))
     grading = report["explore"]["junction_grading"]
     assert grading["false"] == 0 and grading["missed"] == 0
     assert report["truth"]["map_correct"]

@@ -48,7 +48,7 @@ def test_controller_file_with_nested_follower_tables(tmp_path):
     params = load_params(MissionParams, path)
     assert params.follower == "bangbang" and params.bangbang.h_m == 0.004
     path.write_text('follower = "wobble"\n')
-    with pytest.raises(ParamsError, match="follower must be"):
+    with pytest.raises(ParamsError, match="follower: must be one of"):
         load_params(MissionParams, path)
 
 

@@ -4,8 +4,6 @@ A reading is mapped to 0 (lightest seen) .. 1000 (darkest seen) for that sensor,
 removes the part-to-part gain and offset spread of the array.
 """
 
-from __future__ import annotations
-
 
 class SensorCalibration:
     """Running min/max per sensor and the mapping to calibrated values 0..1000."""

@@ -32,39 +32,94 @@ segment's direction, estimated by the chord itself.
 Plain Python and ``math``: this runs on the robot.
 """
 
-from __future__ import annotations
-
 import math
-from dataclasses import dataclass
 
+from linefollow_sim.controller.directions import length
+from linefollow_sim.controller.params import Param, Params
 from linefollow_sim.controller.segments import Segment
 
 ESTIMATORS = ("raw", "eq1", "eq2", "eq7", "eq8", "odometry")
 
 
-@dataclass(frozen=True, slots=True)
-class DistanceCalibration:
+class DistanceCalibration(Params):
     """Section V constants. Defaults are the uncalibrated identity (C = 1, no rotations).
 
     ``linefollow-sim calibrate`` fits them on lines of known length; see its docs.
     """
 
-    c_left: float = 1.0  # C_L
-    c_right: float = 1.0  # C_R
-    f_lc_m: float = 0.0  # F_LC
-    f_rc_m: float = 0.0  # F_RC
-    f_ll_m: float = 0.0  # F_LL
-    f_rl_m: float = 0.0  # F_RL
-    k_m: float = 0.0  # K
-    h_m: float = 0.005  # h
-    speed_ratio: float = 1.0  # V_R / V_L, for R by eq. (3)
-    wheel_base_m: float = 0.085  # B
-    tape_end_lag_m: float = 0.003  # how far past a tape's end the array reports it
-    # Odometry's scale: true distance per encoder distance. Tyre creep under the rolling
-    # drag makes the wheels turn a little more than the ground moves (0.1-0.2 %).
-    odometry_scale: float = 1.0
+    FIELDS = (
+        Param(
+            "c_left",
+            1.0,
+            "",
+            "C_L: eq. (1)/(8) cos-of-angle constant",
+            lo=0.0,
+            hi=10.0,
+            lo_open=True,
+        ),
+        Param(
+            "c_right",
+            1.0,
+            "",
+            "C_R: eq. (2)/(7) cos-of-angle constant",
+            lo=0.0,
+            hi=10.0,
+            lo_open=True,
+        ),
+        Param(
+            "f_lc_m", 0.0, "m", "F_LC: left wheel's circular distance per rotation", lo=-0.5, hi=0.5
+        ),
+        Param(
+            "f_rc_m",
+            0.0,
+            "m",
+            "F_RC: right wheel's circular distance per rotation",
+            lo=-0.5,
+            hi=0.5,
+        ),
+        Param(
+            "f_ll_m", 0.0, "m", "F_LL: left wheel's linear distance per rotation", lo=-0.5, hi=0.5
+        ),
+        Param(
+            "f_rl_m", 0.0, "m", "F_RL: right wheel's linear distance per rotation", lo=-0.5, hi=0.5
+        ),
+        Param("k_m", 0.0, "m", "K: inner rotational constant", lo=-0.5, hi=0.5),
+        Param("h_m", 0.005, "m", "h: the follower's trigger offset", lo=0.0, hi=0.1, lo_open=True),
+        Param("speed_ratio", 1.0, "", "V_R / V_L, for R by eq. (3)", lo=0.5, hi=2.0),
+        Param("wheel_base_m", 0.085, "m", "B, for R by eq. (3)", lo=0.01, hi=1.0),
+        Param(
+            "tape_end_lag_m",
+            0.003,
+            "m",
+            "how far past a tape's end the array reports it",
+            lo=-0.05,
+            hi=0.05,
+        ),
+        # Tyre creep under the rolling drag makes the wheels turn a little more than the
+        # ground moves (0.1-0.2 %).
+        Param(
+            "odometry_scale",
+            1.0,
+            "",
+            "odometry's true distance per encoder distance",
+            lo=0.5,
+            hi=2.0,
+        ),
+    )
+    c_left: float
+    c_right: float
+    f_lc_m: float
+    f_rc_m: float
+    f_ll_m: float
+    f_rl_m: float
+    k_m: float
+    h_m: float
+    speed_ratio: float
+    wheel_base_m: float
+    tape_end_lag_m: float
+    odometry_scale: float
 
-    def radii_m(self) -> tuple[float, float]:
+    def radii_m(self) -> tuple:
         """(R_left, R_right) of the wheels' arcs by eq. (3); inf when the motors match."""
         ratio, b = self.speed_ratio, self.wheel_base_m
         if ratio > 1.0:
@@ -157,7 +212,7 @@ def odometry_projection_m(dx_m: float, dy_m: float, axis_rad: float | None = Non
     on average: 0.4 % for 5 degrees, which a short line right after the start has.
     """
     if axis_rad is None:
-        return math.hypot(dx_m, dy_m)
+        return length(dx_m, dy_m)
     return dx_m * math.cos(axis_rad) + dy_m * math.sin(axis_rad)
 
 

@@ -4,17 +4,14 @@ Both map the line's lateral offset (m, left positive) to motor duties while the 
 on a plain stretch of line; the mission decides when they are in charge.
 """
 
-from __future__ import annotations
-
 import math
-from dataclasses import dataclass
 
 from linefollow_sim.controller.kalman import LineKalman
 from linefollow_sim.controller.odometry import Odometry
+from linefollow_sim.controller.params import Param, Params
 
 
-@dataclass(frozen=True, slots=True)
-class BangBangParams:
+class BangBangParams(Params):
     """The paper's Section V follower (its Fig. 4 and 7).
 
     The robot drives straight until the line is ``h_m`` off the array's centre, then makes a
@@ -23,30 +20,95 @@ class BangBangParams:
     angle with the line. Each rotation counts as one corrective turn (N_R or N_L).
     """
 
-    duty: float = 0.4
-    h_m: float = 0.005
-    theta_rad: float = math.radians(10.0)
-    # Inner wheel duty during a rotation, relative. 0 pivots on the braked inner wheel (the
-    # paper's Fig. 5), but the sharper swing of the array then makes junctions misread
-    # (11 of 56 regression runs); 0.25 reads them all.
-    inner_ratio: float = 0.25
-    # A second rotation to the same side is allowed only after this much travel.
-    retrigger_m: float = 0.02
+    FIELDS = (
+        Param(
+            "duty", 0.4, "duty", "both wheels while driving straight", lo=0.0, hi=1.0, lo_open=True
+        ),
+        Param(
+            "h_m",
+            0.005,
+            "m",
+            "h: line offset that triggers a rotation",
+            lo=0.0,
+            hi=0.05,
+            lo_open=True,
+        ),
+        Param(
+            "theta_rad",
+            math.radians(10.0),
+            "rad",
+            "theta: the conditional rotation's angle",
+            lo=0.0,
+            hi=math.pi / 2,
+            lo_open=True,
+        ),
+        # 0 pivots on the braked inner wheel (the paper's Fig. 5), but the sharper swing of
+        # the array then makes junctions misread (11 of 56 regression runs); 0.25 reads them.
+        Param(
+            "inner_ratio", 0.25, "", "inner wheel duty during a rotation, relative", lo=0.0, hi=1.0
+        ),
+        Param(
+            "retrigger_m",
+            0.02,
+            "m",
+            "travel before a second rotation to the same side",
+            lo=0.0,
+            hi=1.0,
+        ),
+    )
+    duty: float
+    h_m: float
+    theta_rad: float
+    inner_ratio: float
+    retrigger_m: float
 
 
-@dataclass(frozen=True, slots=True)
-class PidParams:
+class PidParams(Params):
     """PID on the weighted line position (Pololu's classic 3pi line follower)."""
 
-    duty: float = 0.45
-    kp_per_m: float = 18.0  # duty difference per metre of offset
-    kd_s_per_m: float = 0.35  # duty difference per (m/s) of offset rate
-    ki_per_m_s: float = 0.0
-    # The paper's suggested Kalman filter on the line position (controller/kalman.py):
-    # offset and rate from the filter instead of the raw reading and a finite difference.
-    kalman: bool = False
-    kalman_measurement_sd_m: float = 0.001  # line position noise of the array
-    kalman_accel_sd_mps2: float = 3.0  # how fast the offset's rate may change
+    FIELDS = (
+        Param("duty", 0.45, "duty", "base duty of both wheels", lo=0.0, hi=1.0, lo_open=True),
+        Param("kp_per_m", 18.0, "1/m", "duty difference per metre of offset", lo=0.0, hi=1e4),
+        Param(
+            "kd_s_per_m", 0.35, "s/m", "duty difference per (m/s) of offset rate", lo=0.0, hi=1e3
+        ),
+        Param(
+            "ki_per_m_s",
+            0.0,
+            "1/(m s)",
+            "duty difference per (m s) of integrated offset",
+            lo=0.0,
+            hi=1e5,
+        ),
+        # The paper's suggested Kalman filter on the line position (controller/kalman.py):
+        # offset and rate from the filter instead of the raw reading and a finite difference.
+        Param("kalman", False, "", "filter the line position (the paper's suggestion)"),
+        Param(
+            "kalman_measurement_sd_m",
+            0.001,
+            "m",
+            "line position noise of the array",
+            lo=0.0,
+            hi=0.1,
+            lo_open=True,
+        ),
+        Param(
+            "kalman_accel_sd_mps2",
+            3.0,
+            "m/s^2",
+            "how fast the offset's rate may change",
+            lo=0.0,
+            hi=1e4,
+            lo_open=True,
+        ),
+    )
+    duty: float
+    kp_per_m: float
+    kd_s_per_m: float
+    ki_per_m_s: float
+    kalman: bool
+    kalman_measurement_sd_m: float
+    kalman_accel_sd_mps2: float
 
 
 class BangBangFollower:
@@ -58,8 +120,9 @@ class BangBangFollower:
         self.left_turns = 0  # N_L
         # Every finished rotation: (side, left wheel m, right wheel m) covered during it;
         # side +1 left, -1 right. Section V's F_C and K come from these.
-        self.rotations: list[tuple[int, float, float]] = []
+        self.rotations: list = []
         self._turn_side = 0
+        self._turn_start_wheels = (0.0, 0.0)
         self.reset()
 
     def reset(self) -> None:
@@ -69,7 +132,7 @@ class BangBangFollower:
         self._last_side = 0
         self._last_turn_m = -1.0
 
-    def command(self, offset_m: float, t_s: float, odo: Odometry) -> tuple[float, float]:
+    def command(self, offset_m: float, t_s: float, odo: Odometry) -> tuple:
         p = self.p
         if self._turn_side:
             turned = (odo.rotation_rad - self._turn_start_rad) * self._turn_side
@@ -101,7 +164,7 @@ class PidFollower:
         self.p = params
         self.right_turns = 0  # a PID follower makes no discrete rotations
         self.left_turns = 0
-        self.rotations: list[tuple[int, float, float]] = []
+        self.rotations: list = []
         self._kf = (
             LineKalman(params.kalman_measurement_sd_m, params.kalman_accel_sd_mps2)
             if params.kalman
@@ -116,7 +179,7 @@ class PidFollower:
         if self._kf is not None:
             self._kf.reset()
 
-    def command(self, offset_m: float, t_s: float, odo: Odometry) -> tuple[float, float]:
+    def command(self, offset_m: float, t_s: float, odo: Odometry) -> tuple:
         p = self.p
         de = 0.0
         if self._last_e is not None and t_s > self._last_t:
@@ -131,6 +194,3 @@ class PidFollower:
         self._last_e, self._last_t = offset_m, t_s
         u = p.kp_per_m * offset_m + p.kd_s_per_m * de + p.ki_per_m_s * self._integral
         return p.duty - u, p.duty + u
-
-
-Follower = BangBangFollower | PidFollower

@@ -8,8 +8,6 @@ follower can use its estimates in place of the raw offset and a finite differenc
 (``PidParams.kalman``). Plain Python: 2 x 2 matrices written out.
 """
 
-from __future__ import annotations
-
 
 class LineKalman:
     """Constant-velocity Kalman filter on one coordinate (m, m/s)."""

@@ -4,8 +4,6 @@ One pass per tick over the raw readings: calibrate (0..1000), mark the dark sens
 average the line position, as Pololu's QTR ``readLineBlack`` does.
 """
 
-from __future__ import annotations
-
 from linefollow_sim.controller.calibration import SensorCalibration
 
 DARK_THRESHOLD = 500  # calibrated value (0..1000) above which a sensor is over tape

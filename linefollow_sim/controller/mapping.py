@@ -20,44 +20,24 @@ so far) that has one; when no point has, mapping is finished. The adjacency list
 off the Point array: consecutive entries are adjacent points (Section IV).
 """
 
-from __future__ import annotations
-
 import math
-from dataclasses import dataclass
 
-from linefollow_sim.controller.navigation import (
-    BACK,
-    LEFT,
-    RIGHT,
-    STOP_HERE,
-    STRAIGHT,
-    Arrival,
-)
+from linefollow_sim.controller.directions import UNIT, absolute, length, opposite, relative_turn
+from linefollow_sim.controller.navigation import Arrival, Navigator
+from linefollow_sim.controller.params import Param, Params
 from linefollow_sim.controller.planning import (
-    UNIT,
-    Graph,
     TimeModel,
     astar,
     dijkstra,
+    edge_length,
     fastest_path,
     nearest,
-    relative_turn,
+    route_time_s,
 )
-
-TO_ABSOLUTE = {STRAIGHT: 0, LEFT: 1, BACK: 2, RIGHT: 3}  # added to the heading, mod 4
-
-
-def absolute(heading: int, way: str) -> int:
-    """The absolute direction (1..4) of a relative way for a robot heading ``heading``."""
-    return (heading - 1 + TO_ABSOLUTE[way]) % 4 + 1
+from linefollow_sim.controller.vocab import BACK, GOAL_NOT_FOUND, LOST, STOP_HERE
 
 
-def opposite(direction: int) -> int:
-    return (direction + 1) % 4 + 1
-
-
-@dataclass(frozen=True, slots=True)
-class MappingParams:
+class MappingParams(Params):
     """Mapping settings. Lengths in m.
 
     ``tolerance_m``: two points are the same when their coordinates are closer than this.
@@ -65,29 +45,51 @@ class MappingParams:
     distinct points never match, and several times the drift the odometry estimator
     accumulates around the bundled mazes' loops (under 1 cm), so that a point met again is
     recognised.
+
+    Beyond the paper (``topology`` and ``loop_closure`` both false: the paper's
+    fixed-tolerance coordinate match): ``topology``: arriving along an edge already driven,
+    the point is that edge's other end, whatever the coordinates say; a coordinate match
+    must also agree in its ways (Type and directions), and may then lie up to twice the
+    tolerance away. ``loop_closure``: when a new edge reaches a known point, every
+    coordinate is re-solved by least squares over all measured edge vectors (the drift
+    spread round the loop instead of left at the point where it closed).
     """
 
-    tolerance_m: float = 0.06
-    objective: str = "distance"  # distance | time
-    # Beyond the paper (False, False: the paper's fixed-tolerance coordinate match):
-    # ``topology``: arriving along an edge already driven, the point is that edge's other
-    # end, whatever the coordinates say; a coordinate match must also agree in its ways
-    # (Type and directions), and may then lie up to twice the tolerance away.
-    # ``loop_closure``: when a new edge reaches a known point, every coordinate is
-    # re-solved by least squares over all measured edge vectors (the drift spread round
-    # the loop instead of left at the point where it closed).
-    topology: bool = True
-    loop_closure: bool = True
-    # After mapping: "place" (the robot is put back on the start) or "drive" (it plans
-    # back to the start on its map, drives there, turns round and starts the fast run).
-    return_to_start: str = "place"
+    FIELDS = (
+        Param(
+            "tolerance_m",
+            0.06,
+            "m",
+            "coordinate match tolerance: a point this close to a known one is that one",
+            lo=0.0,
+            hi=1.0,
+            lo_open=True,
+        ),
+        Param(
+            "objective",
+            "distance",
+            "",
+            "plan the shortest path or the fastest",
+            choices=("distance", "time"),
+        ),
+        Param("topology", True, "", "beyond the paper: match points by the edges driven"),
+        Param("loop_closure", True, "", "beyond the paper: least-squares coordinates on loops"),
+        Param(
+            "return_to_start",
+            "place",
+            "",
+            "after mapping: put back on the start, or drive back by the map",
+            choices=("place", "drive"),
+        ),
+    )
+    tolerance_m: float
+    objective: str
+    topology: bool
+    loop_closure: bool
+    return_to_start: str
 
-    def __post_init__(self) -> None:
-        if self.objective not in ("distance", "time"):
-            raise ValueError(f"objective must be distance or time, got {self.objective!r}")
 
-
-class MappingNavigator:
+class MappingNavigator(Navigator):
     """Explores and maps, then plans and replays the best path (``start_fast_run``)."""
 
     name = "mapping"
@@ -95,19 +97,21 @@ class MappingNavigator:
 
     def __init__(self, params: MappingParams | None = None) -> None:
         self.p = params or MappingParams()
-        self.point: list[int] = [0]  # the Point array
-        self.type: list[int] = [0]  # Type by point number (the start is a dead end)
-        self.coordinate: list[tuple[float, float]] = [(0.0, 0.0)]
-        self.ways: list[set[int]] = [{2}]  # absolute directions out of each point
-        self.driven: list[set[int]] = [set()]  # directions driven along, in or out
+        self.point: list = [0]  # the Point array
+        self.type: list = [0]  # Type by point number (the start is a dead end)
+        self.coordinate: list = [(0.0, 0.0)]
+        self.ways: list = [{2}]  # absolute directions out of each point
+        self.driven: list = [set()]  # directions driven along, in or out
         self.goal: int | None = None
         self.direction = 2  # Direction: the robot's absolute heading
-        self.edges: dict[tuple[int, int], list[float]] = {}  # (a, b) a < b -> measured lengths
-        self.leaving: dict[tuple[int, int], int] = {}  # (a, b) -> direction from a to b
-        self.neighbour: dict[tuple[int, int], int] = {}  # (a, direction) -> b
-        self._route: list[int] = []  # points still to drive through on a trip
-        self._plan: list[int] | None = None  # the fast run's points
-        self.plan_info: dict[str, object] = {}
+        self.edges: dict = {}  # (a, b) a < b -> measured lengths
+        self.edge_order: list = []  # the keys of edges, in the order they were found
+        self.leaving: dict = {}  # (a, b) -> direction from a to b
+        self.neighbour: dict = {}  # (a, direction) -> b
+        self._route: list = []  # points still to drive through on a trip
+        self._plan: list | None = None  # the fast run's points
+        self._plan_i = 0
+        self.plan_info: dict = {}
         self.failure = ""
         self.failure_reason = ""
         self.finished = False
@@ -123,22 +127,26 @@ class MappingNavigator:
     def explored(self, n: int) -> int:
         return len(self.driven[n]) - 1
 
-    def incomplete(self) -> set[int]:
+    def incomplete(self) -> set:
         return {n for n in range(self.total_points) if self.explored(n) < self.type[n]}
 
-    def graph(self) -> Graph:
-        """Adjacency with lengths from the coordinates (Section IV)."""
-        g: Graph = {n: {} for n in range(self.total_points)}
-        for a, b in self.edges:
+    def graph(self) -> dict:
+        """Adjacency with lengths from the coordinates (Section IV), edges in found order."""
+        g: dict = {}
+        for n in range(self.total_points):
+            g[n] = []
+        for a, b in self.edge_order:
             (xa, ya), (xb, yb) = self.coordinate[a], self.coordinate[b]
-            length = math.hypot(xb - xa, yb - ya)
-            g[a][b] = length
-            g[b][a] = length
+            d = length(xb - xa, yb - ya)
+            g[a].append((b, d))
+            g[b].append((a, d))
         return g
 
-    def adjacency(self) -> dict[int, list[int]]:
+    def adjacency(self) -> dict:
         """The paper's adjacency list, read off the Point array (consecutive entries)."""
-        adj: dict[int, list[int]] = {n: [] for n in range(self.total_points)}
+        adj: dict = {}
+        for n in range(self.total_points):
+            adj[n] = []
         for a, b in zip(self.point, self.point[1:]):
             if a != b:
                 if b not in adj[a]:
@@ -148,12 +156,12 @@ class MappingNavigator:
         return adj
 
     # -- exploring -----------------------------------------------------------------------
-    def _locate(self, coord: tuple[float, float], outs: set[int] | None = None) -> int | None:
+    def _locate(self, coord: tuple, outs: set | None = None) -> int | None:
         """The known point at ``coord``: within the tolerance, or (with the topology check
         and ways ``outs`` that agree) within twice it."""
         best, best_d = None, math.inf
         for n, (x, y) in enumerate(self.coordinate):
-            d = math.hypot(x - coord[0], y - coord[1])
+            d = length(x - coord[0], y - coord[1])
             agrees = outs is not None and self.ways[n] == outs
             reach = self.p.tolerance_m * (2.0 if agrees else 1.0)
             if outs is not None and self.p.topology and not agrees:
@@ -162,7 +170,7 @@ class MappingNavigator:
                 best, best_d = n, d
         return best
 
-    def _arrive(self, ways: frozenset[str], at: Arrival) -> int:
+    def _arrive(self, ways: frozenset, at: Arrival) -> int:
         prev = self.point[-1]
         dx, dy = UNIT[self.direction]
         px, py = self.coordinate[prev]
@@ -175,9 +183,10 @@ class MappingNavigator:
             n = self._locate(coord, outs if self.p.topology else None)
         # A loop closes when a new edge reaches a known point; re-solving is worth it only
         # when the two estimates of that point disagree (by more than 2 mm).
-        closes_loop = (
-            n is not None and known is None and math.dist(coord, self.coordinate[n]) > 0.002
-        )
+        closes_loop = False
+        if n is not None and known is None:
+            kx, ky = self.coordinate[n]
+            closes_loop = length(coord[0] - kx, coord[1] - ky) > 0.002
         if n is None:
             n = self.total_points
             self.coordinate.append(coord)
@@ -190,7 +199,10 @@ class MappingNavigator:
         self.driven[prev].add(self.direction)
         self.driven[n].add(opposite(self.direction))
         key = (min(prev, n), max(prev, n))
-        self.edges.setdefault(key, []).append(at.segment_m)
+        if key not in self.edges:
+            self.edges[key] = []
+            self.edge_order.append(key)
+        self.edges[key].append(at.segment_m)
         self.leaving[(prev, n)] = self.direction
         self.leaving[(n, prev)] = opposite(self.direction)
         self.neighbour[(prev, self.direction)] = n
@@ -206,15 +218,14 @@ class MappingNavigator:
         point moves to the mean of where its edges put it. Plain Python, a few hundred
         sweeps over at most a few hundred edges.
         """
-        vectors: dict[int, list[tuple[int, float, float]]] = {
-            n: [] for n in range(self.total_points)
-        }
-        for (a, b), lengths in self.edges.items():
+        vectors: list = [[] for _ in range(self.total_points)]
+        for a, b in self.edge_order:
+            lengths = self.edges[(a, b)]
             d = self.leaving[(a, b)]
             ux, uy = UNIT[d]
-            length = sum(lengths) / len(lengths)
-            vectors[b].append((a, length * ux, length * uy))  # p_b = p_a + v
-            vectors[a].append((b, -length * ux, -length * uy))
+            mean = sum(lengths) / len(lengths)
+            vectors[b].append((a, mean * ux, mean * uy))  # p_b = p_a + v
+            vectors[a].append((b, -mean * ux, -mean * uy))
         coords = [list(c) for c in self.coordinate]
         for _ in range(sweeps):
             moved = 0.0
@@ -234,7 +245,7 @@ class MappingNavigator:
         self.direction = direction
         return way
 
-    def choose(self, ways: frozenset[str], at: Arrival) -> str:
+    def choose(self, ways: frozenset, at: Arrival) -> str:
         if isinstance(at.time_model, TimeModel):
             self._model = at.time_model
         if self._plan is not None:
@@ -267,14 +278,14 @@ class MappingNavigator:
         return self._leave(n, self.leaving[(n, path[1])])
 
     # -- planning and the fast run --------------------------------------------------------
-    def plan(self, start: int = 0, model: TimeModel | None = None) -> list[int]:
+    def plan(self, start: int = 0, model: TimeModel | None = None) -> list:
         """The fast run's points, start to goal, by the objective; records plan_info."""
         if self.goal is None:
             return []
         g = self.graph()
         path, length = dijkstra(g, start, self.goal)
-        _, a_length = astar(g, start, self.goal, dict(enumerate(self.coordinate)))
-        info: dict[str, object] = {
+        _, a_length = astar(g, start, self.goal, self.coordinate)
+        info: dict = {
             "objective": self.p.objective,
             "dijkstra_length_m": length,
             "astar_length_m": a_length,
@@ -284,9 +295,9 @@ class MappingNavigator:
             path, seconds = fastest_path(g, self.leaving, start, 2, self.goal, model)
             info["expected_time_s"] = seconds
         else:
-            info["expected_time_s"] = _route_time(path, g, self.leaving, model)
+            info["expected_time_s"] = route_time_s(path, g, self.leaving, model)
         info["path"] = path
-        info["length_m"] = sum(g[a][b] for a, b in zip(path, path[1:]))
+        info["length_m"] = sum(edge_length(g, a, b) for a, b in zip(path, path[1:]))
         info["time_model"] = model.as_dict()
         self.plan_info = info
         return path
@@ -298,22 +309,22 @@ class MappingNavigator:
         self._plan_i = 0  # index in the plan of the last point passed
         self.direction = 2
         if not self._plan:
-            self.failure = "goal_not_found"
+            self.failure = GOAL_NOT_FOUND
             self.failure_reason = "the map has no end zone: nothing to plan to"
 
-    def _follow_plan(self, ways: frozenset[str], at: Arrival) -> str:
+    def _follow_plan(self, ways: frozenset, at: Arrival) -> str:
         plan = self._plan or []
         if at.goal:
             return STOP_HERE
         i = self._plan_i + 1
         if i + 1 >= len(plan):
-            self.failure = "lost"
+            self.failure = LOST
             self.failure_reason = "fast run: past the plan's last point without an end zone"
             return BACK
         n, target = plan[i], plan[i + 1]
         way = relative_turn(self.direction, self.leaving[(n, target)])
         if way not in ways:
-            self.failure = "lost"
+            self.failure = LOST
             self.failure_reason = (
                 f"fast run: at point {n} the plan turns {way}, the robot sees {sorted(ways)}"
             )
@@ -321,7 +332,7 @@ class MappingNavigator:
         self._plan_i = i
         return self._leave(n, self.leaving[(n, target)])
 
-    def report(self) -> dict[str, object]:
+    def report(self) -> dict:
         return {
             "point": list(self.point),
             "type": list(self.type),
@@ -333,16 +344,3 @@ class MappingNavigator:
             "finished": self.finished,
             "plan": self.plan_info,
         }
-
-
-def _route_time(path: list[int], g: Graph, leaving: dict, model: TimeModel) -> float:
-    """Expected seconds to drive ``path`` with ``model`` (the same costs as fastest_path)."""
-    total = 0.0
-    heading = 2
-    for i, (a, b) in enumerate(zip(path, path[1:])):
-        out = leaving[(a, b)]
-        if i > 0:
-            total += model.turn_cost_s(relative_turn(heading, out))
-        total += g[a][b] / model.cruise_mps
-        heading = out
-    return total

@@ -4,51 +4,82 @@ Ways are relative to the robot's heading on arrival: "left", "straight", "right"
 "back" (turn round). A navigator sees only what the robot saw (the ways out), where its own
 dead reckoning puts the point, and its own memory. After the exploration reaches the end
 zone, ``start_fast_run`` switches it to replaying what it learnt.
+
+The navigator contract (:class:`Navigator`, written out; no base class needed):
+
+- ``name``: what the report files its record under;
+- ``choose(ways, at) -> str``: one of ``ways`` (a frozenset of LEFT / STRAIGHT / RIGHT;
+  empty at a dead end), BACK, or STOP_HERE to end the stage here;
+- ``start_fast_run()``: the robot was put back on the start: replay the solved path;
+- ``report() -> dict``: what the strategy wants recorded;
+- ``failure`` / ``failure_reason``: "" while all is well; a status (e.g. OUTSIDE_CLASS)
+  and why, to stop the run;
+- optional: ``handles_loops`` (True: no exploration budget, its exploration ends by
+  itself), ``returning`` (True once it drives back to the start by itself after
+  exploring), ``ready_for_fast_run`` (True when, back on the start, the mission should
+  turn round and start the fast run itself).
 """
 
-from __future__ import annotations
+from collections import namedtuple
 
-import math
-from typing import NamedTuple, Protocol
+from linefollow_sim.controller.directions import heading_axis
+from linefollow_sim.controller.vocab import (
+    BACK,
+    LEFT,
+    LOST,
+    OUTSIDE_CLASS,
+    RIGHT,
+    STOP_HERE,
+    STRAIGHT,
+)
 
-LEFT, STRAIGHT, RIGHT, BACK = "left", "straight", "right", "back"
-STOP_HERE = "stop"  # a navigator's answer that ends the mission at this point
-OUTSIDE_CLASS = "outside_class"
+# Where the robot believes it is at a point (its odometry frame: start (0, 0), north):
+#   x_m, y_m, heading_rad  its dead-reckoned pose; travelled_m  distance since the start
+#   segment_m  length of the segment that ends here, by the mission's estimator
+#   goal  this point is the end zone;  time_model  the mission's TimeModel
+Arrival = namedtuple(
+    "Arrival", ("x_m", "y_m", "heading_rad", "travelled_m", "segment_m", "goal", "time_model")
+)
 
 
-class Arrival(NamedTuple):
-    """Where the robot believes it is at a point (its odometry frame, start (0, 0), north)."""
+def arrival(
+    x_m: float,
+    y_m: float,
+    heading_rad: float,
+    travelled_m: float,
+    segment_m: float = 0.0,
+    goal: bool = False,
+    time_model: object = None,
+) -> Arrival:
+    """An :data:`Arrival` with defaults (MicroPython's namedtuple has none)."""
+    return Arrival(x_m, y_m, heading_rad, travelled_m, segment_m, goal, time_model)
 
-    x_m: float
-    y_m: float
-    heading_rad: float
-    travelled_m: float
-    segment_m: float = 0.0  # length of the segment that ends here, by the mission's estimator
-    goal: bool = False  # this point is the end zone
-    time_model: object = None  # the mission's TimeModel (figures measured while driving)
 
+class Navigator:
+    """The navigator contract, written out (see the module docs)."""
 
-class Navigator(Protocol):
-    name: str
-    failure: str  # "" while all is well; a status code (e.g. OUTSIDE_CLASS) to stop the run
-    failure_reason: str
+    name = "navigator"
+    failure = ""
+    failure_reason = ""
+    handles_loops = False
+    returning = False
+    ready_for_fast_run = False
 
-    def choose(self, ways: frozenset[str], at: Arrival) -> str:
-        """Pick one of ``ways`` (or BACK) at a point; an empty set is a dead end."""
-        ...
+    def choose(self, ways: frozenset, at: Arrival) -> str:
+        raise NotImplementedError
 
     def start_fast_run(self) -> None:
-        """The robot was put back on the start: replay the solved path from now on."""
-        ...
+        pass
 
-    def report(self) -> dict[str, object]:
-        """What the strategy wants recorded in the run report."""
-        ...
+    def report(self) -> dict:
+        return {}
 
 
-def heading_axis(heading_rad: float) -> int:
-    """The paper's absolute direction (1 east, 2 north, 3 west, 4 south) nearest a heading."""
-    return round(heading_rad / (math.pi / 2)) % 4 + 1
+def single_way(ways: frozenset) -> str:
+    """The one way of a corner."""
+    for w in ways:
+        return w
+    raise ValueError("no way out")
 
 
 class LoopGuard:
@@ -61,7 +92,7 @@ class LoopGuard:
 
     def __init__(self, tolerance_m: float = 0.08) -> None:
         self.tolerance_m = tolerance_m
-        self._seen: list[tuple[float, float, int]] = []
+        self._seen: list = []
 
     def repeated(self, at: Arrival) -> bool:
         axis = heading_axis(at.heading_rad)
@@ -73,7 +104,7 @@ class LoopGuard:
         return False
 
 
-class HandRuleNavigator:
+class HandRuleNavigator(Navigator):
     """Wall follower with Pololu's path reduction (the 3pi maze solver), as a baseline.
 
     Exploring: at every junction the first open way in a fixed order (left hand: left,
@@ -86,16 +117,17 @@ class HandRuleNavigator:
 
     _ANGLE = {STRAIGHT: 0, RIGHT: 90, BACK: 180, LEFT: 270}
     _TURN = {0: STRAIGHT, 90: RIGHT, 180: BACK, 270: LEFT}
+    _LETTER = {LEFT: "L", STRAIGHT: "S", RIGHT: "R", BACK: "B"}
 
     def __init__(self, hand: str = LEFT, guard: LoopGuard | None = None) -> None:
         if hand not in (LEFT, RIGHT):
             raise ValueError(f"hand must be left or right, got {hand!r}")
         self.name = f"{hand}-hand"
         self._order = (LEFT, STRAIGHT, RIGHT) if hand == LEFT else (RIGHT, STRAIGHT, LEFT)
-        self.explored: list[str] = []  # every recorded turn, unreduced
-        self.path: list[str] = []  # reduced as it grows
+        self.explored: list = []  # every recorded turn, unreduced
+        self.path: list = []  # reduced as it grows
         self._guard = guard or LoopGuard()
-        self._replay: list[str] | None = None
+        self._replay: list | None = None
         self.failure = ""
         self.failure_reason = ""
 
@@ -106,43 +138,46 @@ class HandRuleNavigator:
             total = sum(self._ANGLE[t] for t in self.path[-3:]) % 360
             self.path[-3:] = [self._TURN[total]]
 
-    def choose(self, ways: frozenset[str], at: Arrival) -> str:
+    def choose(self, ways: frozenset, at: Arrival) -> str:
         if at.goal:
             return STOP_HERE
         if self._replay is not None:
             return self._replay_choice(ways)
         if len(ways) == 1:  # a corner: no choice, nothing to remember
-            return next(iter(ways))
+            return single_way(ways)
         if self._guard.repeated(at):
             self.failure = OUTSIDE_CLASS
             self.failure_reason = "the same point was reached again in the same heading (a loop)"
-        choice = next((w for w in self._order if w in ways), BACK)
+        choice = BACK
+        for w in self._order:
+            if w in ways:
+                choice = w
+                break
         self._push(choice)
         return choice
 
-    def _replay_choice(self, ways: frozenset[str]) -> str:
+    def _replay_choice(self, ways: frozenset) -> str:
         if len(ways) == 1:
-            return next(iter(ways))
-        assert self._replay is not None
-        if not self._replay or self._replay[0] not in ways:
-            want = self._replay[0] if self._replay else "nothing"
-            self.failure = "lost"
+            return single_way(ways)
+        replay = self._replay or []
+        if not replay or replay[0] not in ways:
+            want = replay[0] if replay else "nothing"
+            self.failure = LOST
             self.failure_reason = f"fast run: planned {want} but the junction offers {sorted(ways)}"
             return BACK
-        return self._replay.pop(0)
+        return replay.pop(0)
 
     def start_fast_run(self) -> None:
         self._replay = list(self.path)
 
-    def report(self) -> dict[str, object]:
-        letters = {LEFT: "L", STRAIGHT: "S", RIGHT: "R", BACK: "B"}
+    def report(self) -> dict:
         return {
-            "explored": "".join(letters[t] for t in self.explored),
-            "path": "".join(letters[t] for t in self.path),
+            "explored": "".join(self._LETTER[t] for t in self.explored),
+            "path": "".join(self._LETTER[t] for t in self.path),
         }
 
 
-class StopAtFirstDeadEnd:
+class StopAtFirstDeadEnd(Navigator):
     """For measuring one line: follow it (and its corners) and stop where it ends."""
 
     name = "measure-line"
@@ -151,17 +186,11 @@ class StopAtFirstDeadEnd:
         self.failure = ""
         self.failure_reason = ""
 
-    def choose(self, ways: frozenset[str], at: Arrival) -> str:
+    def choose(self, ways: frozenset, at: Arrival) -> str:
         if not ways or at.goal:
             return STOP_HERE
         if len(ways) == 1:
-            return next(iter(ways))
-        self.failure = "lost"
+            return single_way(ways)
+        self.failure = LOST
         self.failure_reason = f"a calibration line has no junctions, saw {sorted(ways)}"
         return BACK
-
-    def start_fast_run(self) -> None:  # pragma: no cover - a measurement has no fast run
-        pass
-
-    def report(self) -> dict[str, object]:
-        return {}

@@ -5,11 +5,9 @@ Differential drive, midpoint integration between control ticks:
 (pi/2), the paper's initial direction (Section III).
 """
 
-from __future__ import annotations
-
 import math
 
-from linefollow_sim.controller.frame import Frame, RobotGeometry
+from linefollow_sim.controller.contract import Frame, RobotGeometry
 
 
 class Odometry:

@@ -17,17 +17,15 @@ take ``array[k]``.
 Corners (a single way out) are not junctions: they are followed and not counted.
 """
 
-from __future__ import annotations
-
-from linefollow_sim.controller.navigation import (
+from linefollow_sim.controller.navigation import Arrival, LoopGuard, Navigator, single_way
+from linefollow_sim.controller.vocab import (
     BACK,
     LEFT,
+    LOST,
     OUTSIDE_CLASS,
     RIGHT,
     STOP_HERE,
     STRAIGHT,
-    Arrival,
-    LoopGuard,
 )
 
 NUMBER = {RIGHT: 1, STRAIGHT: 2, LEFT: 3, BACK: 4}
@@ -36,6 +34,7 @@ SEQUENCES = {
     "left": (LEFT, STRAIGHT, RIGHT),  # Left-Front-Right-Down
     "right": (RIGHT, STRAIGHT, LEFT),  # Right-Front-Left-Down
 }
+SEQUENCE_NAMES = {"left": "Left-Front-Right-Down", "right": "Right-Front-Left-Down"}
 
 
 def reduce_direction(value: int) -> int:
@@ -43,7 +42,7 @@ def reduce_direction(value: int) -> int:
     return (value - 1) % 4 + 1
 
 
-class PreferenceNavigator:
+class PreferenceNavigator(Navigator):
     """Section II: junction counter, direction array, preference sequence."""
 
     def __init__(self, preference: str = "left", guard: LoopGuard | None = None) -> None:
@@ -53,18 +52,18 @@ class PreferenceNavigator:
         self.preference = preference
         self._order = SEQUENCES[preference]
         self.counter = 0
-        self.array: list[int] = []  # array[k - 1] is the paper's array[k] (raw sums)
+        self.array: list = []  # array[k - 1] is the paper's array[k] (raw sums)
         self._guard = guard or LoopGuard()
         self._fast_counter: int | None = None
         self.failure = ""
         self.failure_reason = ""
-        self.log: list[tuple[int, str]] = []  # (counter after the event, choice)
+        self.log: list = []  # (counter after the event, choice)
 
     @property
     def sequence_name(self) -> str:
-        return "-".join(w.capitalize() if w != STRAIGHT else "Front" for w in self._order) + "-Down"
+        return SEQUENCE_NAMES[self.preference]
 
-    def solved(self) -> list[int]:
+    def solved(self) -> list:
         """The reduced array up to the current counter: the path, 1-based values."""
         return [reduce_direction(v) for v in self.array[: self.counter]]
 
@@ -73,7 +72,7 @@ class PreferenceNavigator:
         self.failure_reason = reason
         return BACK
 
-    def choose(self, ways: frozenset[str], at: Arrival) -> str:
+    def choose(self, ways: frozenset, at: Arrival) -> str:
         if at.goal:
             return STOP_HERE
         if self._fast_counter is not None:
@@ -85,13 +84,17 @@ class PreferenceNavigator:
                 return self._fail("turned round below the first junction: back at the start")
             return BACK
         if len(ways) == 1:  # a corner
-            return next(iter(ways))
+            return single_way(ways)
         if self._guard.repeated(at):
             return self._fail("the same point was reached again in the same heading (a loop)")
         self.counter += 1
         while len(self.array) < self.counter:
             self.array.append(0)
-        choice = next((w for w in self._order if w in ways), BACK)
+        choice = BACK
+        for w in self._order:
+            if w in ways:
+                choice = w
+                break
         level = self.counter - 1
         self.array[level] += NUMBER[choice]
         if reduce_direction(self.array[level]) == 4:
@@ -103,15 +106,14 @@ class PreferenceNavigator:
         self.log.append((self.counter, choice))
         return choice
 
-    def _fast_choice(self, ways: frozenset[str]) -> str:
+    def _fast_choice(self, ways: frozenset) -> str:
         if len(ways) == 1:
-            return next(iter(ways))
-        assert self._fast_counter is not None
+            return single_way(ways)
         plan = self.solved()
-        k = self._fast_counter
+        k = self._fast_counter or 0
         if k >= len(plan) or WAY[plan[k]] not in ways:
             want = WAY[plan[k]] if k < len(plan) else "nothing"
-            self.failure = "lost"
+            self.failure = LOST
             self.failure_reason = (
                 f"fast run: planned {want} at junction {k + 1}, ways {sorted(ways)}"
             )
@@ -122,7 +124,7 @@ class PreferenceNavigator:
     def start_fast_run(self) -> None:
         self._fast_counter = 0
 
-    def report(self) -> dict[str, object]:
+    def report(self) -> dict:
         return {
             "sequence": self.sequence_name,
             "array": self.solved(),

@@ -9,39 +9,54 @@ controller's own data: encoder distances, its follower's corrective rotations, i
 odometry.
 """
 
-from __future__ import annotations
-
 import math
-from dataclasses import dataclass, field
 
 from linefollow_sim.controller.odometry import Odometry
+from linefollow_sim.controller.vocab import EXPLORE
 
 START = -1  # the start event index: the start point
 
+_NUMBERS = ("left_m", "right_m", "n_right", "n_left", "dx_m", "dy_m", "axis_rad")
 
-@dataclass(slots=True)
+
 class Segment:
     """One measured segment. Distances in m, angles in rad."""
 
-    start_event: int  # index into the mission's events; START (-1) is the start point
-    end_event: int  # index into the mission's events (the end zone is one too)
-    stage: str = "explore"
-    left_m: float = 0.0  # WL_Total: left wheel encoder distance along the segment
-    right_m: float = 0.0  # WR_Total
-    n_right: int = 0  # N_R: corrective right rotations on the segment
-    n_left: int = 0  # N_L
-    dx_m: float = 0.0  # odometry displacement, start point to end point
-    dy_m: float = 0.0
-    axis_rad: float = 0.0  # mean odometry heading over the segment, distance-weighted
-    # Wheel distances (left, right) of each corrective rotation on the segment, by side.
-    left_rotations: list[tuple[float, float]] = field(default_factory=list)
-    right_rotations: list[tuple[float, float]] = field(default_factory=list)
+    __slots__ = (
+        "start_event",  # index into the mission's events; START (-1) is the start point
+        "end_event",  # index into the mission's events (the end zone is one too)
+        "stage",
+        "left_m",  # WL_Total: left wheel encoder distance along the segment
+        "right_m",  # WR_Total
+        "n_right",  # N_R: corrective right rotations on the segment
+        "n_left",  # N_L
+        "dx_m",  # odometry displacement, start point to end point
+        "dy_m",
+        "axis_rad",  # mean odometry heading over the segment, distance-weighted
+        # Wheel distances (left, right) of each corrective rotation on the segment, by side.
+        "left_rotations",
+        "right_rotations",
+    )
+
+    def __init__(self, start_event: int, end_event: int, stage: str = EXPLORE) -> None:
+        self.start_event = start_event
+        self.end_event = end_event
+        self.stage = stage
+        self.left_m = 0.0
+        self.right_m = 0.0
+        self.n_right = 0
+        self.n_left = 0
+        self.dx_m = 0.0
+        self.dy_m = 0.0
+        self.axis_rad = 0.0
+        self.left_rotations: list = []
+        self.right_rotations: list = []
 
     @classmethod
-    def from_dict(cls, d: dict) -> Segment:
+    def from_dict(cls, d: dict) -> "Segment":
         """Inverse of :meth:`as_dict` (segments travel in reports as dictionaries)."""
         seg = cls(d["start_event"], d["end_event"], d["stage"])
-        for name in ("left_m", "right_m", "n_right", "n_left", "dx_m", "dy_m", "axis_rad"):
+        for name in _NUMBERS:
             setattr(seg, name, d[name])
         seg.left_rotations = [tuple(r) for r in d["left_rotations"]]
         seg.right_rotations = [tuple(r) for r in d["right_rotations"]]
@@ -52,28 +67,20 @@ class Segment:
         """Raw encoder distance: the mean of both wheels."""
         return 0.5 * (self.left_m + self.right_m)
 
-    def as_dict(self) -> dict[str, object]:
-        return {
-            "start_event": self.start_event,
-            "end_event": self.end_event,
-            "stage": self.stage,
-            "left_m": self.left_m,
-            "right_m": self.right_m,
-            "n_right": self.n_right,
-            "n_left": self.n_left,
-            "dx_m": self.dx_m,
-            "dy_m": self.dy_m,
-            "axis_rad": self.axis_rad,
-            "left_rotations": [list(r) for r in self.left_rotations],
-            "right_rotations": [list(r) for r in self.right_rotations],
-        }
+    def as_dict(self) -> dict:
+        out = {"start_event": self.start_event, "end_event": self.end_event, "stage": self.stage}
+        for name in _NUMBERS:
+            out[name] = getattr(self, name)
+        out["left_rotations"] = [list(r) for r in self.left_rotations]
+        out["right_rotations"] = [list(r) for r in self.right_rotations]
+        return out
 
 
 class SegmentRecorder:
     """Opens a segment at a point, accumulates it every tick, closes it at the next point."""
 
     def __init__(self) -> None:
-        self.segments: list[Segment] = []
+        self.segments: list = []
         self._open: Segment | None = None
         self._start = (0.0, 0.0, 0.0, 0.0)  # left, right, x, y of the start point
         self._turns0 = (0, 0, 0)
@@ -84,7 +91,7 @@ class SegmentRecorder:
     def open(
         self,
         odo: Odometry,
-        rotations_so_far: tuple[int, int, int],
+        rotations_so_far: tuple,
         start_event: int,
         stage: str,
         offset_m: float = 0.0,
@@ -116,11 +123,14 @@ class SegmentRecorder:
     def close(
         self,
         odo: Odometry,
-        counts: tuple[int, int, list[tuple[int, float, float]]],
+        counts: tuple,
         end_event: int,
         offset_m: float = 0.0,
     ) -> Segment | None:
-        """End the open segment at a point ``offset_m`` ahead of the axle."""
+        """End the open segment at a point ``offset_m`` ahead of the axle.
+
+        ``counts``: the follower's (N_R so far, N_L so far, list of its rotations).
+        """
         seg = self._open
         if seg is None:
             return None
@@ -134,7 +144,8 @@ class SegmentRecorder:
         seg.dy_m = odo.y_m + offset_m * s - y0
         seg.n_right = n_right - self._turns0[0]
         seg.n_left = n_left - self._turns0[1]
-        for side, dl, dr in rotations[self._turns0[2] :]:
+        for i in range(self._turns0[2], len(rotations)):
+            side, dl, dr = rotations[i]
             (seg.left_rotations if side > 0 else seg.right_rotations).append((dl, dr))
         # The odometry frame starts heading north: rotation_rad 0 is heading pi/2.
         mean_rot = self._sum_psi_ds / self._sum_ds if self._sum_ds > 0 else odo.rotation_rad

@@ -23,8 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from linefollow_sim.controller.segments import Segment
+from linefollow_sim.evaluation.records import EventRecord
 from linefollow_sim.maze.model import Maze, direction_number
-from linefollow_sim.sim.loop import RunResult
+from linefollow_sim.sim.loop import StageResult
+from linefollow_sim.sim.runlog import RunLog
 
 RELATIVE = {0: "straight", 1: "left", 3: "right"}  # (way - arrival) mod 4
 
@@ -74,27 +77,32 @@ def _visits(
     return sorted(out, key=lambda v: v[1])
 
 
-def grade_junctions(maze: Maze, result: RunResult, params: GradingParams | None = None) -> dict:
+def grade_junctions(
+    maze: Maze,
+    log: RunLog,
+    stages: list[StageResult],
+    junctions: list[EventRecord],
+    params: GradingParams | None = None,
+) -> dict:
     """Per stage: counts of true, detected, missed, false and wrong-type junctions, and the
-    largest centre error; ``events``: the truth for each controller event, in order."""
+    largest centre error; ``events``: the truth for each firmware event, in order."""
     p = params or GradingParams()
-    log = result.log
     t, x, y, h = log.t_s, log.x_m, log.y_m, np.unwrap(log.heading_rad)
     skip = [0.0] + [mt for mt, _ in log.marks]
     visits = _visits(maze, t, x, y, skip, p.visit_radius_m)
     used = [False] * len(visits)
     events = []
-    for ev in result.controller["junctions"]:  # type: ignore[union-attr]
-        te = ev["t_s"]
+    for ev in junctions:
+        te = ev.t_s
         xe, ye, he = (float(np.interp(te, t, v)) for v in (x, y, h))
-        cx = xe + ev["ahead_m"] * math.cos(he)
-        cy = ye + ev["ahead_m"] * math.sin(he)
+        cx = xe + ev.ahead_m * math.cos(he)
+        cy = ye + ev.ahead_m * math.sin(he)
         name, dist = min(
             ((n, math.hypot(px - cx, py - cy)) for n, (px, py) in maze.points.items()),
             key=lambda v: v[1],
         )
         row: dict = {"point": None, "verdict": "false", "centre_error_cm": None}
-        if ev.get("goal"):
+        if ev.goal:
             # The end zone: not a junction; graded by where its centre was put.
             gx, gy = maze.points[maze.goal]
             err = math.hypot(gx - cx, gy - cy)
@@ -112,16 +120,16 @@ def grade_junctions(maze: Maze, result: RunResult, params: GradingParams | None 
                     truth = true_ways(maze, name, arrival)
                     row = {
                         "point": name,
-                        "verdict": "ok" if tuple(ev["ways"]) == truth else "wrong_type",
+                        "verdict": "ok" if ev.ways == truth else "wrong_type",
                         "true_ways": list(truth),
                         "centre_error_cm": round(dist * 100, 2),
                     }
                     break
         row["t_s"] = te
-        row["stage"] = ev["stage"]
+        row["stage"] = ev.stage
         events.append(row)
     out: dict = {"events": events}
-    for st in result.stages or []:
+    for st in stages:
         t0, t1 = st.start_s, st.start_s + st.sim_time_s + 1e-9
         evs = [e for e in events if t0 <= e["t_s"] <= t1]
         vis = [(v, u) for v, u in zip(visits, used) if t0 <= v[1] <= t1]
@@ -166,7 +174,7 @@ def route_length_m(maze: Maze, route: list[str]) -> float:
     return total
 
 
-def segment_truth(maze: Maze, result: RunResult, grading: dict) -> list[dict]:
+def segment_truth(maze: Maze, segments: list[Segment], grading: dict) -> list[dict]:
     """For every measured segment: its true end points and length (None if unknown).
 
     Ends come from the junction grading (the matched maze point of each event, the end
@@ -175,14 +183,14 @@ def segment_truth(maze: Maze, result: RunResult, grading: dict) -> list[dict]:
     """
     events = grading["events"]
     out = []
-    for seg in result.controller["segments"]:  # type: ignore[union-attr]
 
-        def point(i: int) -> str | None:
-            if i == -1:
-                return maze.start
-            return events[i]["point"] if 0 <= i < len(events) else None
+    def point(i: int) -> str | None:
+        if i == -1:
+            return maze.start
+        return events[i]["point"] if 0 <= i < len(events) else None
 
-        a, b = point(seg["start_event"]), point(seg["end_event"])
+    for seg in segments:
+        a, b = point(seg.start_event), point(seg.end_event)
         length = maze.edge_length_m(a, b) if a and b and b in maze.neighbours(a) else None
-        out.append({"from": a, "to": b, "true_m": length, "stage": seg["stage"]})
+        out.append({"from": a, "to": b, "true_m": length, "stage": seg.stage})
     return out

@@ -1,26 +1,23 @@
-"""The run report: a versioned JSON document, written atomically.
+"""The run report: a versioned, strict-JSON document, written atomically.
 
-Schema (``schema_version`` 1; fields are only ever added within a version):
+Schema ``schema_version`` 2 (fields are only ever added within a version); the README's
+"Report" section lists every field. In short:
 
-- ``schema_version``, ``generator`` (package and version)
-- ``maze`` (name), ``maze_file``, ``seed``, ``algorithm`` (the navigator), ``follower``
-- ``status``: ``ok`` | ``lost`` | ``timeout`` | ``wrong_stop``; ``reason`` (empty when ok)
-- ``goal_reached``: the simulator's verdict (true axle midpoint inside the end zone)
-- ``sim_time_s``, ``wall_time_s`` (the only field that differs between identical runs),
-  ``steps`` (physics steps)
-- ``explore``: ``sim_time_s``, ``distance_cm`` (true path length of the axle midpoint),
-  ``corrective_turns`` {right, left} (the bang-bang follower's N_R, N_L),
-  ``junctions``: what the controller recognised, in order: ``t_s``, ``x_cm``, ``y_cm``
-  (its own dead-reckoning, start at (0, 0) heading north), ``kind``, ``ways``, ``choice``
-- ``controller``: the controller's final status, reason and phase, and its navigator's record
-- ``segments``: every measured segment (stage, true ends ``from``/``to``, ``true_cm``,
-  corrective rotations, and ``estimates_cm`` by each Section V estimator)
-- ``params``: every robot, controller and simulation parameter of the run
+- ``schema_version``, ``generator`` (package, version, and which tick core ran)
+- ``spec``: the run's full :class:`RunSpec` (``linefollow-sim rerun`` rebuilds it)
+- ``maze``, ``maze_file``, ``seed``, ``algorithm`` (the firmware, or the built-in's
+  navigator), ``follower`` (built-in only)
+- ``status``, ``reason``, ``goal_reached``, ``sim_time_s``, ``wall_time_s``, ``steps``
+- ``explore`` / ``return`` / ``fast_run``: per stage time, true distance, junctions graded
+- ``navigator`` (name and record), and for the built-in kinds ``preference``,
+  ``hand_rule`` or the mapping's ``map``, ``plan``, ``mapping``, ``truth``
+- ``segments``: every measured segment with each Section V estimator's length
+- ``firmware``: the firmware's own report; ``firmware_error`` when it broke the contract
+- ``robot_truth``: the simulated robot's true figures (never shown to the firmware)
 """
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import os
 import tempfile
@@ -28,28 +25,25 @@ from pathlib import Path
 from typing import Any
 
 from linefollow_sim import __version__
-from linefollow_sim.controller.distance import ESTIMATORS, estimate_m
-from linefollow_sim.controller.mission import MissionParams
-from linefollow_sim.controller.segments import Segment
+from linefollow_sim.controller.distance import ESTIMATORS, DistanceCalibration, estimate_m
 from linefollow_sim.evaluation.grading import GradingParams, grade_junctions, segment_truth
 from linefollow_sim.evaluation.map_grading import grade_map, map_in_maze_frame
-from linefollow_sim.maze.model import Maze
-from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.sim.loop import RunResult, SimParams
+from linefollow_sim.evaluation.records import FirmwareRecord
+from linefollow_sim.sim.loop import RunResult
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 
 def _cm(v: float) -> float:
     return round(v * 100.0, 4)
 
 
-def segment_report(result: RunResult, maze: Maze, grading: dict, mission: MissionParams) -> list:
+def segment_report(
+    record: FirmwareRecord, truths: list[dict], cal: DistanceCalibration
+) -> list[dict[str, Any]]:
     """Every measured segment: true ends and length, and each estimator's length (cm)."""
     out = []
-    truths = segment_truth(maze, result, grading)
-    for seg_d, truth in zip(result.controller["segments"], truths):  # type: ignore[arg-type]
-        seg = Segment.from_dict(seg_d)
+    for seg, truth in zip(record.segments, truths):
         out.append(
             {
                 "stage": truth["stage"],
@@ -58,7 +52,7 @@ def segment_report(result: RunResult, maze: Maze, grading: dict, mission: Missio
                 "true_cm": _cm(truth["true_m"]) if truth["true_m"] is not None else None,
                 "n_right": seg.n_right,
                 "n_left": seg.n_left,
-                "estimates_cm": {e: _cm(estimate_m(seg, e, mission.distance)) for e in ESTIMATORS},
+                "estimates_cm": {e: _cm(estimate_m(seg, e, cal)) for e in ESTIMATORS},
             }
         )
     return out
@@ -75,29 +69,44 @@ def _stage_report(result: RunResult, name: str) -> dict[str, Any] | None:
     }
 
 
-def build_report(
-    result: RunResult,
-    maze: Maze,
-    seed: int,
-    robot: RobotParams,
-    mission: MissionParams,
-    sim: SimParams,
-) -> dict[str, Any]:
-    """The report dictionary for one run (JSON-ready; deterministic but for wall_time_s)."""
-    ctrl = result.controller
+def _plan_report(plan: dict[str, Any]) -> dict[str, Any]:
+    def cm(key: str) -> float | None:
+        return _cm(plan[key]) if key in plan else None
+
+    return {
+        "objective": plan.get("objective"),
+        "path": plan.get("path", []),
+        "length_cm": cm("length_m"),
+        "expected_time_s": plan.get("expected_time_s"),
+        "dijkstra_length_cm": cm("dijkstra_length_m"),
+        "astar_length_cm": cm("astar_length_m"),
+        "time_model": plan.get("time_model"),
+    }
+
+
+def build_report(result: RunResult) -> dict[str, Any]:
+    """The report dictionary for one run (JSON-ready; deterministic but for wall time)."""
+    spec = result.spec
+    maze = spec.maze
+    geometry = spec.firmware_geometry()
+    record = FirmwareRecord.from_report(result.firmware)
     grading = grade_junctions(
-        maze, result, GradingParams.for_robot(robot.ir.forward_offset_m, maze.line_width_m)
+        maze,
+        result.log,
+        result.stages,
+        record.junctions,
+        GradingParams.for_robot(geometry.sensor_offset_m, maze.line_width_m),
     )
-    junctions: dict[str, list[dict[str, Any]]] = {"explore": [], "return": [], "fast": []}
-    for j, truth in zip(ctrl["junctions"], grading["events"]):  # type: ignore[arg-type]
-        junctions[j["stage"]].append(
+    junctions: dict[str, list[dict[str, Any]]] = {}
+    for j, truth in zip(record.junctions, grading["events"]):
+        junctions.setdefault(j.stage, []).append(
             {
-                "t_s": j["t_s"],
-                "x_cm": _cm(j["x_m"]),
-                "y_cm": _cm(j["y_m"]),
-                "kind": j["kind"],
-                "ways": j["ways"],
-                "choice": j["choice"],
+                "t_s": j.t_s,
+                "x_cm": _cm(j.x_m),
+                "y_cm": _cm(j.y_m),
+                "kind": j.kind,
+                "ways": list(j.ways),
+                "choice": j.choice,
                 "truth": truth,
             }
         )
@@ -108,19 +117,21 @@ def build_report(
     }
     explore.update(
         {
-            "corrective_turns": ctrl["corrective_turns"],
-            "junctions": junctions["explore"],
+            "corrective_turns": result.firmware.get("corrective_turns"),
+            "junctions": junctions.get("explore", []),
             "junction_grading": grading.get("explore"),
         }
     )
+    builtin = spec.firmware.builtin
+    mission = spec.firmware.mission_params() if builtin else None
     report: dict[str, Any] = {
         "schema_version": SCHEMA_VERSION,
         "generator": f"linefollow-sim {__version__}",
         "maze": maze.name,
         "maze_file": maze.source,
-        "seed": seed,
-        "algorithm": ctrl["navigator_name"],
-        "follower": mission.follower,
+        "seed": spec.seed,
+        "algorithm": result.firmware_name,
+        "follower": mission.follower if mission is not None else None,
         "status": result.status,
         "reason": result.reason,
         "goal_reached": result.goal_reached,
@@ -131,57 +142,51 @@ def build_report(
     }
     back = _stage_report(result, "return")
     if back is not None:
-        back["junctions"] = junctions["return"]
+        back["junctions"] = junctions.get("return", [])
         report["return"] = back
     fast = _stage_report(result, "fast")
     if fast is not None:
-        fast["junctions"] = junctions["fast"]
+        fast["junctions"] = junctions.get("fast", [])
         fast["junction_grading"] = grading.get("fast")
         report["fast_run"] = fast
-    nav = ctrl["navigator"]
-    if ctrl["navigator_name"] == "preference":
+    nav_name, nav = record.navigator_name, record.navigator
+    if nav_name:
+        report["navigator"] = {"name": nav_name, "record": nav}
+    if builtin and nav_name == "preference":
         report["preference"] = nav
-    elif ctrl["navigator_name"] == "mapping":
+    elif builtin and nav_name in ("left-hand", "right-hand"):
+        report["hand_rule"] = nav
+    elif nav_name == "mapping" and "point" in nav:
         report["explore"]["points"] = nav["point"]
         report["map"] = map_in_maze_frame(maze, nav)
-        plan = nav.get("plan") or {}
-        report["plan"] = {
-            "objective": plan.get("objective"),
-            "path": plan.get("path", []),
-            "length_cm": _cm(plan["length_m"]) if "length_m" in plan else None,
-            "expected_time_s": plan.get("expected_time_s"),
-            "dijkstra_length_cm": _cm(plan["dijkstra_length_m"])
-            if "dijkstra_length_m" in plan
-            else None,
-            "astar_length_cm": _cm(plan["astar_length_m"]) if "astar_length_m" in plan else None,
-            "time_model": plan.get("time_model"),
-        }
+        report["plan"] = _plan_report(nav.get("plan") or {})
         report["mapping"] = {k: v for k, v in nav.items() if k != "plan"}
         report["truth"] = grade_map(maze, nav, grading)
-    else:
-        report["hand_rule"] = nav
-    report["segments"] = segment_report(result, maze, grading, mission)
-    report["controller"] = {
-        "status": ctrl["status"],
-        "reason": ctrl["reason"],
-        "phase": ctrl["phase"],
-    }
-    report["params"] = {
-        "robot": dataclasses.asdict(robot),
-        "controller": dataclasses.asdict(mission),
-        "sim": dataclasses.asdict(sim),
-    }
+    cal = mission.distance if mission is not None else DistanceCalibration()
+    truths = segment_truth(maze, record.segments, grading)
+    report["segments"] = segment_report(record, truths, cal)  # type: ignore[arg-type]
+    report["firmware"] = result.firmware
+    if record.problems:
+        report["firmware_record_problems"] = record.problems
+    if result.error:
+        report["firmware_error"] = result.error
+    report["robot_truth"] = result.truth
+    report["spec"] = spec.to_dict()
     return report
 
 
 def write_json(path: Path, data: dict[str, Any]) -> None:
-    """Write JSON atomically: a reader sees the old file or the whole new one."""
+    """Write strict JSON atomically (a reader sees the old file or the whole new one).
+
+    NaN and infinities are not JSON: a report holding one is a bug, and raises here.
+    """
+    text = json.dumps(data, indent=2, allow_nan=False) + "\n"
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
     try:
         with os.fdopen(fd, "w") as f:
-            json.dump(data, f, indent=2, sort_keys=False)
-            f.write("\n")
+            f.write(text)
+        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

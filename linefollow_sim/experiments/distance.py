@@ -29,7 +29,7 @@ user with a tape measure would on a real robot:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from statistics import fmean, pstdev
 
@@ -43,13 +43,16 @@ from linefollow_sim.controller.distance import (
     linear_part_m,
 )
 from linefollow_sim.controller.mission import MissionParams
-from linefollow_sim.controller.navigation import StopAtFirstDeadEnd
 from linefollow_sim.controller.segments import Segment
+from linefollow_sim.controller.vocab import EXPLORED, FINISHED
+from linefollow_sim.errors import ParamsError
+from linefollow_sim.evaluation.records import FirmwareRecord
 from linefollow_sim.floor import rasterise
 from linefollow_sim.maze.model import Maze
 from linefollow_sim.robot.params import RobotParams
 from linefollow_sim.robot.world import World
-from linefollow_sim.sim.loop import SimParams, simulate
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import BUILTIN, FirmwareSpec, RunSpec, SimParams
 
 TABLE_ESTIMATORS = ("raw", "eq2", "eq8", "odometry")
 CALIBRATION_LENGTHS_M = (0.12, 0.2, 0.35, 0.5, 0.7, 0.9, 1.2)
@@ -58,36 +61,52 @@ CALIBRATION_SEED_BASE = 10_000  # calibration seeds never overlap the experiment
 
 def line_maze(length_m: float) -> Maze:
     """A straight calibration line, start to dead end, heading north; no end zone."""
+    name = f"line-{length_m * 100:g}cm"
     return Maze(
-        name=f"line-{length_m * 100:g}cm",
+        name=name,
         points={"S": (0.0, 0.0), "F": (0.0, length_m)},
         edges=(("S", "F"),),
         start="S",
         goal="F",
         end_zone_size_m=0.0,
+        source=f"<{name}>",
+        # What a spec carries (cm); a file cannot say "no end zone", a calibration line can.
+        data={
+            "name": name,
+            "start": "S",
+            "goal": "F",
+            "edges": [["S", "F"]],
+            "points": {"S": [0, 0], "F": [0, length_m * 100]},
+            "end_zone_size": 0,
+        },
+    )
+
+
+def line_spec(length_m: float, seed: int, robot: RobotParams, mission: MissionParams) -> RunSpec:
+    """The run of one calibration line: follow it, stop where it ends, no fast run."""
+    return RunSpec(
+        maze=line_maze(length_m),
+        robot=robot,
+        firmware=FirmwareSpec(BUILTIN, mission.replace(algorithm="measure-line")),
+        sim=SimParams(max_time_s=30 + 20 * length_m, fast_run=False),
+        seed=seed,
     )
 
 
 def measure_line(length_m: float, seed: int, robot: RobotParams, mission: MissionParams) -> Segment:
-    """Drive one calibration line; return the controller's measured segment."""
-    maze = line_maze(length_m)
-    result = simulate(
-        maze,
-        robot,
-        mission,
-        StopAtFirstDeadEnd(),
-        seed=seed,
-        sim=SimParams(max_time_s=30 + 20 * length_m),
-        floor=rasterise(maze),
-        fast_run=False,
-    )
-    segments = [s for s in result.controller["segments"] if s["end_event"] >= 0]  # type: ignore[union-attr]
-    if result.controller["status"] not in ("explored", "finished") or not segments:
-        raise RuntimeError(
+    """Drive one calibration line; return the firmware's measured segment."""
+    spec = line_spec(length_m, seed, robot, mission)
+    result = simulate(spec, floor=rasterise(spec.maze))
+    record = FirmwareRecord.from_report(result.firmware)
+    segments = [s for s in record.segments if s.end_event >= 0]
+    fw_status = result.firmware.get("status")
+    if fw_status not in (EXPLORED, FINISHED) or not segments:
+        raise ParamsError(
             f"calibration line {length_m * 100:g} cm, seed {seed}: the robot did not finish "
-            f"({result.status}: {result.reason or result.controller['reason']})"
+            f"({result.status}: {result.reason or result.firmware.get('reason', '')}); "
+            "this robot or controller cannot follow a plain line"
         )
-    return Segment.from_dict(segments[0])
+    return segments[0]
 
 
 def free_run_speed_ratio(
@@ -159,8 +178,7 @@ def fit_calibration(
     f_rc = mean([dr for _, dr in lefts])
     k_left = mean([dl for dl, _ in lefts]) - f_lc if lefts and rights else 0.0
     k_right = mean([dr for _, dr in rights]) - f_rc if lefts and rights else 0.0
-    cal = replace(
-        base,
+    cal = base.replace(
         f_lc_m=f_lc,
         f_rc_m=f_rc,
         k_m=0.5 * (k_left + k_right),
@@ -188,16 +206,16 @@ def fit_calibration(
             den += a * a
         return num / den
 
-    cal = replace(cal, c_left=least_squares_c("left"), c_right=least_squares_c("right"))
+    cal = cal.replace(c_left=least_squares_c("left"), c_right=least_squares_c("right"))
     # The fitted C make eqs. (1) and (2) unbiased on the calibration lines.
-    assert (
-        abs(fmean(eq1_left_m(s.left_m, s.n_right, s.n_left, cal) - L for L, s in corrected)) < 0.01
-    )
-    assert (
-        abs(fmean(eq2_right_m(s.right_m, s.n_right, s.n_left, cal) - L for L, s in corrected))
-        < 0.01
-    )
-    return cal
+    bias_left = fmean(eq1_left_m(s.left_m, s.n_right, s.n_left, cal) - L for L, s in corrected)
+    bias_right = fmean(eq2_right_m(s.right_m, s.n_right, s.n_left, cal) - L for L, s in corrected)
+    if abs(bias_left) > 0.01 or abs(bias_right) > 0.01:
+        raise ParamsError(
+            f"calibration did not converge (eq. 1 bias {bias_left * 100:.2f} cm, "
+            f"eq. 2 {bias_right * 100:.2f} cm)"
+        )
+    return cal  # type: ignore[return-value]
 
 
 def calibrate(
@@ -207,7 +225,7 @@ def calibrate(
     trials: int = 3,
 ) -> DistanceCalibration:
     """Drive the calibration lines and fit every constant (see the module docs)."""
-    uncalibrated = replace(mission, distance=replace(mission.distance, tape_end_lag_m=0.003))
+    uncalibrated = mission.replace(distance=mission.distance.replace(tape_end_lag_m=0.003))
     measured = []
     for i, length in enumerate(lengths_m):
         for trial in range(trials):
@@ -263,7 +281,7 @@ def distance_table(
     return {
         "follower": mission.follower,
         "trials": trials,
-        "calibration": {k: getattr(mission.distance, k) for k in mission.distance.__slots__},
+        "calibration": mission.distance.as_dict(),
         "rows": [r.as_dict() for r in rows],
         "mean_abs_error_pct": mean_abs,
     }
@@ -303,6 +321,6 @@ def format_table(result: dict, estimators: tuple[str, ...] = TABLE_ESTIMATORS) -
 def write_calibration_toml(path: Path, cal: DistanceCalibration, note: str) -> None:
     """Write a calibration file that ``--calibration`` reads back (top-level keys)."""
     lines = [f"# {line}" for line in note.splitlines()]
-    lines += [f"{name} = {getattr(cal, name)!r}" for name in cal.__slots__]
+    lines += [f"{name} = {value!r}" for name, value in cal.as_dict().items()]
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines) + "\n")

@@ -7,6 +7,7 @@ Lengths in the file are centimetres (point coordinates times ``scale``); the mod
 
 from __future__ import annotations
 
+import copy
 import math
 from collections import deque
 from pathlib import Path
@@ -231,6 +232,7 @@ def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
         end_zone_size_m=opts["end_zone_size"] * cm,
         floor_reflectance=opts["floor_reflectance"],
         tape_reflectance=opts["tape_reflectance"],
+        data=copy.deepcopy(data),
     )
 
 

@@ -49,6 +49,9 @@ class Maze:
     end_zone_size_m: float = 0.12
     floor_reflectance: float = 0.85
     tape_reflectance: float = 0.05
+    # The validated file table (cm) the maze was built from: a run spec carries it, so a
+    # report reproduces its run even when the file has moved or changed.
+    data: dict | None = field(default=None, compare=False, repr=False)
     _adjacency: dict[str, tuple[str, ...]] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:

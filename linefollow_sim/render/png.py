@@ -16,11 +16,16 @@ import numpy as np
 
 from linefollow_sim.floor import Floor
 from linefollow_sim.maze.model import Maze
-from linefollow_sim.sim.runlog import STAGES, RunLog
+from linefollow_sim.sim.runlog import RunLog
 
 MAX_SIDE_PX = 1600  # large mazes are drawn smaller
 FONT = cv2.FONT_HERSHEY_SIMPLEX
 STAGE_BGR = {"explore": (200, 110, 20), "return": (20, 140, 240), "fast": (40, 40, 210)}
+OTHER_STAGE_BGR = (120, 60, 160)  # a firmware's own stage names
+
+
+def stage_bgr(stage: str) -> tuple[int, int, int]:
+    return STAGE_BGR.get(stage, OTHER_STAGE_BGR)
 
 
 class Canvas:
@@ -85,7 +90,7 @@ def draw_trajectory(canvas: Canvas, log: RunLog, thick: int, upto: int | None = 
     for i in range(n - 1):
         if jumps[i]:
             continue
-        base = np.array(STAGE_BGR[STAGES[int(stages[i])]], dtype=np.float32)
+        base = np.array(stage_bgr(log.stages[int(stages[i])]), dtype=np.float32)
         fade = 0.45 + 0.55 * float(t[i] - t[0]) / span  # 0.45 .. 1: lighter early
         colour = tuple(int(v) for v in 255 - (255 - base) * fade)
         cv2.line(canvas.image, tuple(pts[i]), tuple(pts[i + 1]), colour, thick, cv2.LINE_AA)
@@ -133,10 +138,10 @@ def render_run_png(
     band = np.full((56, w, 3), 255, np.uint8)
     cv2.putText(band, title, (10, 22), FONT, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
     x = 10
-    present = {STAGES[int(v)] for v in np.unique(log.stage)} if len(log) else set()
-    for stage in STAGES:
+    present = {log.stages[int(v)] for v in np.unique(log.stage)} if len(log) else set()
+    for stage in log.stages:
         if stage in present:
-            cv2.line(band, (x, 40), (x + 30, 40), STAGE_BGR[stage], 4, cv2.LINE_AA)
+            cv2.line(band, (x, 40), (x + 30, 40), stage_bgr(stage), 4, cv2.LINE_AA)
             cv2.putText(band, stage, (x + 36, 45), FONT, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
             x += 130
     if report and report.get("map"):

@@ -17,7 +17,7 @@ import numpy as np
 
 from linefollow_sim.evaluation.map_grading import to_maze_frame
 from linefollow_sim.maze.model import Maze
-from linefollow_sim.sim.runlog import STAGES, RunLog
+from linefollow_sim.sim.runlog import RunLog
 
 
 def write_telemetry_csv(path: Path, maze: Maze, log: RunLog) -> None:
@@ -50,7 +50,7 @@ def write_telemetry_csv(path: Path, maze: Maze, log: RunLog) -> None:
             w.writerow(
                 [
                     f"{log.t_s[i]:.3f}",
-                    STAGES[int(log.stage[i])],
+                    log.stages[int(log.stage[i])],
                     log.phases[int(log.phase[i])],
                     f"{log.x_m[i]:.6g}",
                     f"{log.y_m[i]:.6g}",

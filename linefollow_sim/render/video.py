@@ -16,9 +16,9 @@ import cv2
 import numpy as np
 
 from linefollow_sim.maze.model import Maze
-from linefollow_sim.render.png import STAGE_BGR, Canvas, draw_maze_marks
+from linefollow_sim.render.png import Canvas, draw_maze_marks, stage_bgr
 from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.sim.runlog import STAGES, RunLog
+from linefollow_sim.sim.runlog import RunLog
 
 FONT = cv2.FONT_HERSHEY_SIMPLEX
 MAX_SIDE_PX = 720
@@ -113,7 +113,7 @@ def render_run_video(
         while drawn < i:
             a, b = drawn, drawn + 1
             if math.hypot(log.x_m[b] - log.x_m[a], log.y_m[b] - log.y_m[a]) < 0.05:
-                colour = STAGE_BGR[STAGES[int(log.stage[a])]]
+                colour = stage_bgr(log.stages[int(log.stage[a])])
                 cv2.line(
                     trail,
                     to_px(log.x_m[a], log.y_m[a]),
@@ -163,7 +163,7 @@ def render_run_video(
                 sy = y + ir.forward_offset_m * s + lat * c
                 lit = min(1.0, max(0.0, (int(raw[k]) - 150) / 700))  # dark reads high
                 cv2.circle(frame, to_px(sx, sy), 3, (40, 40, int(80 + 175 * lit)), -1, cv2.LINE_AA)
-        stage = STAGES[int(log.stage[i])] if n else "explore"
+        stage = log.stages[int(log.stage[i])] if n else "explore"
         phase = log.phases[int(log.phase[i])] if n else ""
         text = f"{maze.name}   {stage} / {phase}   t = {t:6.2f} s   points mapped: {mapped}"
         cv2.putText(frame, text, (8, 19), FONT, 0.5, (0, 0, 0), 1, cv2.LINE_AA)

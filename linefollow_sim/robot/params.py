@@ -17,6 +17,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from linefollow_sim.controller.contract import RobotGeometry
 from linefollow_sim.toml_params import load_params
 
 GRAVITY_MPS2 = 9.81
@@ -157,6 +158,18 @@ class RobotParams:
     motor: MotorParams = field(default_factory=MotorParams)
     encoder: EncoderParams = field(default_factory=EncoderParams)
     ir: IRArrayParams = field(default_factory=IRArrayParams)
+
+    def nominal_geometry(self) -> RobotGeometry:
+        """What the firmware is told about this robot."""
+        return RobotGeometry(
+            wheel_diameter_m=self.wheel.diameter_m,
+            counts_per_wheel_rev=self.encoder.counts_per_wheel_rev,
+            wheel_base_m=self.chassis.wheel_base_m,
+            sensor_count=self.ir.count,
+            sensor_pitch_m=self.ir.pitch_m,
+            sensor_offset_m=self.ir.forward_offset_m,
+            adc_max=self.ir.adc_max,
+        )
 
 
 def load_robot_params(path: str | Path) -> RobotParams:

@@ -127,7 +127,13 @@ class World:
         """(left, right) cumulative counts."""
         return self._encoder.counts(self.left.angle_rad), self._encoder.counts(self.right.angle_rad)
 
-    def read_ir(self) -> tuple[int, ...]:
-        """Raw ADC counts of the IR array at the current pose."""
-        x, y, a = self.pose()
-        return self.ir.read(x, y, a)
+    def truth(self) -> dict[str, float]:
+        """The simulated robot's true figures (what a report grades the firmware against)."""
+        p = self.params
+        return {
+            "left_wheel_diameter_m": p.wheel.diameter_m,
+            "right_wheel_diameter_m": p.wheel.diameter_m,
+            "wheel_base_m": p.chassis.wheel_base_m,
+            "sensor_pitch_m": p.ir.pitch_m,
+            "sensor_offset_m": p.ir.forward_offset_m,
+        }

@@ -1,92 +1,69 @@
-"""One simulated run: build the world and the controller, step them, keep the log.
+"""One simulated run: build the world and the firmware from a spec, step them, keep the log.
 
-Step order per control tick: read the frame (time, IR, encoders) -> ``controller.step`` ->
-apply duties -> log (decimated) -> ``steps_per_tick`` physics steps. The controller only
-ever receives frames; truth stays on this side.
+Step order per control tick: read the frame (time, IR, encoders) -> ``firmware.step`` ->
+check and apply the duties -> log (decimated) -> ``steps_per_tick`` physics steps. The
+firmware only ever receives frames and its nominal geometry; truth stays on this side.
+
+The loop knows the firmware only through the run contract
+(:mod:`linefollow_sim.controller.contract`): ``step`` and ``done``, and the optional
+``waiting_for_start``, ``stage``, ``status``/``reason``, ``phase``, ``pose_estimate`` and
+``report``. A stage ends when the firmware is done or waits for the start; the simulator
+grades where the robot stopped.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import time
+import traceback
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
-from linefollow_sim.controller.frame import Frame, RobotGeometry
-from linefollow_sim.controller.mission import (
+from linefollow_sim.controller.contract import Frame
+from linefollow_sim.controller.vocab import (
     EXPLORE,
     EXPLORED,
     FAST,
     FINISHED,
-    PHASES,
+    FIRMWARE_ERROR,
+    LOST,
+    OK,
     RUNNING,
-    Mission,
-    MissionParams,
+    TIMEOUT,
+    WRONG_STOP,
 )
-from linefollow_sim.controller.navigation import HandRuleNavigator, Navigator
 from linefollow_sim.floor import Floor, rasterise
-from linefollow_sim.maze.model import Maze
-from linefollow_sim.robot.params import RobotParams
 from linefollow_sim.robot.world import World
-from linefollow_sim.sim.runlog import STAGES, RunLog
+from linefollow_sim.sim.firmware import build_firmware, firmware_name
+from linefollow_sim.sim.runlog import RunLog
+from linefollow_sim.spec import RunSpec
 
-
-@dataclass(frozen=True, slots=True)
-class SimParams:
-    """Time stepping and limits of a run (seconds)."""
-
-    dt_s: float = 0.001  # physics step
-    control_period_s: float = 0.002  # 500 Hz control loop, as a 3pi+ line follower runs
-    max_time_s: float = 1800.0  # mapping a 60-junction maze takes several minutes
-    log_period_s: float = 0.01
-    raster_resolution_m: float = 0.001
-    off_floor_margin_m: float = 0.05  # beyond the raster by this much: the robot is lost
-
-    def __post_init__(self) -> None:
-        for name in (
-            "dt_s",
-            "control_period_s",
-            "max_time_s",
-            "log_period_s",
-            "raster_resolution_m",
-        ):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"{name} must be > 0")
-        if self.control_period_s < self.dt_s:
-            raise ValueError("control_period_s must be at least dt_s")
-
-
-def geometry_for(robot: RobotParams) -> RobotGeometry:
-    """The controller's nominal geometry: the datasheet figures of the simulated parts."""
-    return RobotGeometry(
-        wheel_diameter_m=robot.wheel.diameter_m,
-        counts_per_wheel_rev=robot.encoder.counts_per_wheel_rev,
-        wheel_base_m=robot.chassis.wheel_base_m,
-        sensor_count=robot.ir.count,
-        sensor_pitch_m=robot.ir.pitch_m,
-        sensor_offset_m=robot.ir.forward_offset_m,
-        adc_max=robot.ir.adc_max,
-    )
+# Firmware statuses that are not failures (the run is then graded by where it stopped).
+_NOT_FAILURES = (RUNNING, EXPLORED, FINISHED, "", "ok", "done")
+_NO_ESTIMATE = (math.nan, math.nan, math.nan)
 
 
 @dataclass
 class StageResult:
-    """One stage of a run: the exploration, or the fast run after the robot is put back."""
+    """One stage of a run: the exploration, the drive back, or the fast run."""
 
-    name: str  # explore | fast
+    name: str  # explore | return | fast (or the firmware's own stage names)
     start_s: float
     sim_time_s: float
     distance_m: float  # true path length of the axle midpoint during the stage
-    goal_reached: bool  # the controller stopped with the true axle midpoint in the end zone
-    finished: bool  # the controller said it reached the end zone
+    goal_reached: bool  # the firmware stopped with the true axle midpoint in the end zone
+    finished: bool  # the firmware ended the stage itself (not a failure, not the clock)
 
 
 @dataclass
 class RunResult:
-    """What a run produced: the log, the simulator's verdict, and the controller's account."""
+    """What a run produced: the log, the simulator's verdict, and the firmware's account."""
 
-    status: str  # ok | lost | timeout | wrong_stop | outside_class
+    spec: RunSpec
+    status: str  # ok | lost | timeout | wrong_stop | outside_class | firmware_error | ...
     reason: str
     goal_reached: bool  # the exploration found the goal: the true robot entered the end zone
     sim_time_s: float
@@ -94,91 +71,139 @@ class RunResult:
     steps: int
     distance_m: float  # true path length of the axle midpoint, whole run
     log: RunLog
-    controller: dict[str, object]
+    firmware: dict[str, Any]  # the firmware's report() ({} if it has none)
+    firmware_name: str
     stages: list[StageResult]
     floor: Floor = field(repr=False)
+    truth: dict[str, Any] = field(default_factory=dict)  # the simulated robot's true figures
+    error: str = ""  # firmware_error: the traceback or the broken rule
 
     def stage(self, name: str) -> StageResult | None:
         return next((st for st in self.stages if st.name == name), None)
 
 
-def simulate(
-    maze: Maze,
-    robot: RobotParams | None = None,
-    mission: MissionParams | None = None,
-    navigator: Navigator | None = None,
-    seed: int = 0,
-    sim: SimParams | None = None,
-    floor: Floor | None = None,
-    fast_run: bool = True,
-) -> RunResult:
-    """Run one mission on ``maze`` with one seeded generator for all randomness.
+class _ContractBreach(Exception):
+    """The firmware broke the run contract (the message says how)."""
 
-    With ``fast_run``, once the exploration stops in the end zone the robot is put back on
-    the start (as in competitions) and the start button is pressed: the fast run follows.
+
+def _check_duties(cmd: Any) -> tuple[float, float]:
+    try:
+        left, right = cmd
+    except (TypeError, ValueError):
+        raise _ContractBreach(f"step() must return (left_duty, right_duty), got {cmd!r}") from None
+    for name, v in (("left_duty", left), ("right_duty", right)):
+        if isinstance(v, bool) or not isinstance(v, int | float):
+            raise _ContractBreach(f"step() returned {name} = {v!r}, not a number")
+        if not -1.0 <= v <= 1.0:  # NaN fails this too
+            raise _ContractBreach(f"step() returned {name} = {v!r}, outside -1..1")
+    return left, right
+
+
+def simulate(spec: RunSpec, floor: Floor | None = None) -> RunResult:
+    """Run ``spec``: one seeded generator for all randomness, the firmware by contract.
+
+    ``floor`` may pass a raster of ``spec.maze`` built before (batch runs reuse it).
+    With ``spec.sim.fast_run``, once the firmware waits for the start (the exploration
+    stopped in the end zone) the robot is put back on the start, as in competitions, and
+    the start button pressed: the fast run follows.
     """
-    robot = robot or RobotParams()
-    mission = mission or MissionParams()
-    sim = sim or SimParams()
-    navigator = navigator or HandRuleNavigator()
+    maze, robot, sim = spec.maze, spec.robot, spec.sim
     wall0 = time.perf_counter()
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(spec.seed)
     floor = floor or rasterise(maze, sim.raster_resolution_m)
     start_pose = maze.start_pose()
     world = World(robot, floor, start_pose, rng, sim.dt_s)
-    controller = Mission(geometry_for(robot), mission, navigator)
-    log = RunLog(PHASES, robot.ir.count)
-    phase_index = {p: i for i, p in enumerate(PHASES)}
-    stage_index = {st: i for i, st in enumerate(STAGES)}
+    log = RunLog(robot.ir.count)
+    error = ""
+    try:
+        controller = build_firmware(spec.firmware, spec.firmware_geometry())
+    except Exception as exc:  # the firmware's constructor raised: its fault, not the run's
+        controller = None
+        error = f"the firmware's constructor raised {type(exc).__name__}: {exc}\n" + (
+            traceback.format_exc()
+        )
 
     steps_per_tick = max(1, round(sim.control_period_s / sim.dt_s))
     ticks_per_log = max(1, round(sim.log_period_s / (steps_per_tick * sim.dt_s)))
     max_ticks = math.ceil(sim.max_time_s / (steps_per_tick * sim.dt_s))
     x_lo, y_lo, x_hi, y_hi = floor.extent_m
     margin = sim.off_floor_margin_m
-    status, reason = "timeout", f"no result within {sim.max_time_s:g} s of simulated time"
+    status, reason = TIMEOUT, f"no result within {sim.max_time_s:g} s of simulated time"
     stages: list[StageResult] = []
     stage_name, stage_t0, stage_d0 = EXPLORE, 0.0, 0.0
     px, py, _ = world.pose()
     distance = 0.0
     steps = 0
     button = False
+    placed = False  # put back on the start: the next stage's name comes with the next tick
     goal_found = False  # the true robot entered the end zone while exploring
+    ended = False  # the firmware ended the run itself (not the clock, the floor or an error)
     world_advance = world.advance
+    read_ir = world.ir.read
+    if controller is not None:
+        step = controller.step
+        has_stage = hasattr(controller, "stage")
+        has_waiting = hasattr(controller, "waiting_for_start")
+        has_phase = hasattr(controller, "phase")
+        estimate = getattr(controller, "pose_estimate", None)
+        ctype = type(controller)
     for tick in range(max_ticks + 1):
+        if controller is None:
+            break
         t = steps * sim.dt_s
         x, y, heading = world.pose()
         distance += math.hypot(x - px, y - py)
         px, py = x, y
         counts = world.encoder_counts()
-        ir = world.ir.read(x, y, heading)
-        cmd = controller.step(Frame(t, ir, counts[0], counts[1], button))
+        ir = read_ir(x, y, heading)
+        try:
+            cmd = step(Frame(t, ir, counts[0], counts[1], button))
+            if type(cmd) is not tuple and not isinstance(cmd, tuple):
+                cmd = tuple(cmd)
+            left, right = _check_duties(cmd)
+            done = controller.done
+            if done is not True and done is not False:
+                raise _ContractBreach(f"done must be True or False, got {done!r}")
+            waiting = has_waiting and controller.waiting_for_start
+            now_stage = controller.stage if has_stage else stage_name
+        except _ContractBreach as exc:
+            error = f"{ctype.__name__} broke the run contract at t = {t:.3f} s: {exc}"
+            break
+        except Exception as exc:
+            error = (
+                f"{ctype.__name__}.step raised {type(exc).__name__} at t = {t:.3f} s: {exc}\n"
+                + traceback.format_exc()
+            )
+            break
         button = False
-        world.set_duties(cmd.left_duty, cmd.right_duty)
-        running = controller.status == RUNNING
-        if running and controller.stage != stage_name:
-            # The robot moved on by itself (mapping done, it drives back to the start).
+        world.set_duties(left, right)
+        running = not (done or waiting)
+        if placed:
+            placed = False
+            stage_name = now_stage if has_stage else FAST
+        if running and now_stage != stage_name:
+            # The firmware moved on by itself (e.g. mapping done, it drives back).
             stages.append(
                 StageResult(stage_name, stage_t0, t - stage_t0, distance - stage_d0, False, True)
             )
-            stage_name, stage_t0, stage_d0 = controller.stage, t, distance
+            stage_name, stage_t0, stage_d0 = now_stage, t, distance
             log.mark(t, f"{stage_name} stage")
         if tick % ticks_per_log == 0 or not running:
             if stage_name == EXPLORE and not goal_found:
                 goal_found = maze.in_end_zone(x, y)
-            odo = controller.odo  # the robot's belief, logged beside the truth
             log.record(
                 t,
                 (x, y, heading),
-                phase_index[controller.phase],
-                (cmd.left_duty, cmd.right_duty),
+                controller.phase if has_phase else "run",
+                (left, right),
                 counts,
                 ir,
-                stage_index[controller.stage],
-                (odo.x_m, odo.y_m, odo.heading_rad),
+                stage_name,
+                estimate() if estimate is not None else _NO_ESTIMATE,
             )
         if not running:
-            finished = controller.status in (EXPLORED, FINISHED)
+            fw_status = getattr(controller, "status", "")
+            finished = waiting or fw_status in _NOT_FAILURES
             stages.append(
                 StageResult(
                     stage_name,
@@ -189,16 +214,18 @@ def simulate(
                     finished,
                 )
             )
-            if not (controller.status == EXPLORED and fast_run):
+            if not (waiting and sim.fast_run):
+                ended = True
                 break
             # Put the robot back on the start, at rest, and press the start button.
             world.place(start_pose)
             px, py, _ = start_pose
             stage_name, stage_t0, stage_d0 = FAST, t, distance
+            placed = True
             log.mark(t, "placed on the start")
             button = True
         elif not (x_lo - margin < x < x_hi + margin and y_lo - margin < y < y_hi + margin):
-            status, reason = "lost", "the robot left the floor"
+            status, reason = LOST, "the robot left the floor"
             break
         if tick == max_ticks:
             break
@@ -206,16 +233,30 @@ def simulate(
         steps += steps_per_tick
     log.finish()
 
-    last = stages[-1] if stages else None
-    if last is not None and last.finished and (last.name == FAST or not fast_run):
-        # The run's last stage ended where the controller said: was it the end zone?
-        if last.goal_reached:
-            status, reason = "ok", ""
+    report: dict[str, Any] = {}
+    name = "firmware"
+    if controller is not None:
+        name = firmware_name(controller)
+        if not error and hasattr(controller, "report"):
+            try:
+                report = controller.report()
+                json.dumps(report, allow_nan=False)
+            except Exception as exc:
+                error = f"{type(controller).__name__}.report() is not JSON-ready data: {exc}"
+                report = {}
+    if error:
+        status, reason = FIRMWARE_ERROR, error.splitlines()[0]
+    elif ended:
+        fw_status = getattr(controller, "status", "")
+        last = stages[-1]
+        if not last.finished:  # it stopped because it failed, and says why
+            status, reason = str(fw_status), str(getattr(controller, "reason", ""))
+        elif last.goal_reached:
+            status, reason = OK, ""
         else:
-            status, reason = "wrong_stop", f"the {last.name} stage stopped outside the end zone"
-    elif controller.status not in (RUNNING, EXPLORED, FINISHED):
-        status, reason = controller.status, controller.reason
+            status, reason = WRONG_STOP, f"the {last.name} stage stopped outside the end zone"
     return RunResult(
+        spec=spec,
         status=status,
         reason=reason,
         goal_reached=goal_found,
@@ -224,7 +265,10 @@ def simulate(
         steps=steps,
         distance_m=distance,
         log=log,
-        controller=controller.report(),
+        firmware=report,
+        firmware_name=name,
         stages=stages,
         floor=floor,
+        truth=world.truth(),
+        error=error,
     )

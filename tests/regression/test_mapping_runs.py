@@ -4,13 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from linefollow_sim.controller.mapping import MappingNavigator, MappingParams
-from linefollow_sim.controller.mission import MissionParams
-from linefollow_sim.evaluation.report import build_report
+from linefollow_sim.controller.mapping import MappingParams
 from linefollow_sim.maze import load_maze
-from linefollow_sim.robot.params import RobotParams
-from linefollow_sim.sim.loop import SimParams, simulate
-from tests.conftest import MAZES
+from tests.conftest import MAZES, report_builtin
 
 pytestmark = pytest.mark.slow
 
@@ -51,11 +47,7 @@ def test_time_objective_chooses_the_faster_path_and_is_really_faster():
 
 
 def _map_maze(maze, follower: str, seed: int, **params) -> dict:
-    mission = MissionParams(follower=follower)
-    result = simulate(
-        maze, mission=mission, navigator=MappingNavigator(MappingParams(**params)), seed=seed
-    )
-    return build_report(result, maze, seed, RobotParams(), mission, SimParams())
+    return report_builtin(maze, seed, follower=follower, mapping=MappingParams(**params))
 
 
 @pytest.mark.parametrize("maze_name", ["paper_fig2", "tree_goal_deep", "small_loop"])

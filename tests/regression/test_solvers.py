@@ -9,12 +9,10 @@ from __future__ import annotations
 import networkx as nx
 import pytest
 
-from linefollow_sim.controller.mission import MissionParams
-from linefollow_sim.controller.navigation import HandRuleNavigator
-from linefollow_sim.controller.preference import PreferenceNavigator
 from linefollow_sim.evaluation.grading import grade_junctions, route_length_m, stage_route
+from linefollow_sim.evaluation.records import FirmwareRecord
 from linefollow_sim.maze import load_maze
-from tests.conftest import MAZES
+from tests.conftest import MAZES, run_builtin
 
 pytestmark = pytest.mark.slow
 
@@ -27,16 +25,17 @@ _cache: dict = {}
 
 
 def _run(maze_name: str, navigator_kind: str, side: str, follower: str, seed: int):
-    from linefollow_sim.sim.loop import simulate
-
     key = (maze_name, navigator_kind, side, follower, seed)
     if key not in _cache:
         maze = load_maze(MAZES / f"{maze_name}.toml")
-        nav = (
-            PreferenceNavigator(side) if navigator_kind == "preference" else HandRuleNavigator(side)
+        algorithm = "preference" if navigator_kind == "preference" else f"{side}-hand"
+        result = run_builtin(maze, seed, algorithm=algorithm, preference=side, follower=follower)
+        record = FirmwareRecord.from_report(result.firmware)
+        _cache[key] = (
+            maze,
+            result,
+            grade_junctions(maze, result.log, result.stages, record.junctions),
         )
-        result = simulate(maze, mission=MissionParams(follower=follower), navigator=nav, seed=seed)
-        _cache[key] = (maze, result, grade_junctions(maze, result))
     return _cache[key]
 
 
@@ -63,7 +62,7 @@ def test_section_ii_solves_mazes_in_its_class(maze_name, side, follower, seed):
     length = route_length_m(maze, route)
     assert abs(fast.distance_m - length) < 0.05 * length + 0.06
     assert not any(
-        ev["choice"] == "back" for ev in result.controller["junctions"] if ev["stage"] == "fast"
+        ev["choice"] == "back" for ev in result.firmware["junctions"] if ev["stage"] == "fast"
     )
     if maze_name in TREES:
         # In a tree the solved path is the unique simple path from start to goal.
@@ -77,7 +76,7 @@ def test_section_ii_solves_mazes_in_its_class(maze_name, side, follower, seed):
 @pytest.mark.parametrize("side", ["left", "right"])
 def test_paper_fig1_array_is_3_1_1(side, follower):
     _, result, _ = _run("paper_fig1", "preference", side, follower, 0)
-    assert result.controller["navigator"]["array"] == [3, 1, 1]
+    assert result.firmware["navigator"]["array"] == [3, 1, 1]
 
 
 @pytest.mark.parametrize("seed", SEEDS)

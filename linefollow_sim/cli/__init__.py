@@ -1,0 +1,52 @@
+"""Command line: ``linefollow-sim SUBCOMMAND ...``, one module per group of subcommands.
+
+Exit codes: 0 mission succeeded; 1 mission failed (the report says why); 2 bad input
+(a message on stderr naming the file and the problem, never a traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from linefollow_sim import __version__
+from linefollow_sim.cli import run, section_v, tools
+from linefollow_sim.cli.common import EXIT_BAD_INPUT
+from linefollow_sim.errors import InputError
+
+COMMANDS = {
+    "run": run.cmd_run,
+    "rerun": run.cmd_rerun,
+    "calibrate": section_v.cmd_calibrate,
+    "distance-table": section_v.cmd_distance_table,
+    "generate": tools.cmd_generate,
+    "batch": tools.cmd_batch,
+}
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="linefollow-sim",
+        description="Simulate a line-maze robot (Sakib et al.'s algorithms) in 2D physics.",
+    )
+    p.add_argument("--version", action="version", version=f"linefollow-sim {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+    run.add_run(sub)
+    run.add_rerun(sub)
+    section_v.add_calibrate(sub)
+    section_v.add_distance_table(sub)
+    tools.add_generate(sub)
+    tools.add_batch(sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return COMMANDS[args.command](args)
+    except InputError as exc:
+        print(f"linefollow-sim: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except OSError as exc:
+        print(f"linefollow-sim: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT

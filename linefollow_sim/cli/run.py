@@ -1,0 +1,183 @@
+"""``run``: one mission on a maze; ``rerun``: a report's run again, from its spec."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from linefollow_sim.cli.common import (
+    EXIT_FAILED,
+    EXIT_OK,
+    HelpFormatter,
+    add_builtin_options,
+    add_firmware_options,
+    add_robot_options,
+    bounded_float,
+    builtin_settings,
+    positive_int,
+    seed,
+)
+from linefollow_sim.errors import ParamsError
+from linefollow_sim.evaluation.map_grading import fig3_table
+from linefollow_sim.evaluation.report import build_report, write_json
+from linefollow_sim.options import RunOptions, build_spec
+from linefollow_sim.sim.loop import RunResult, simulate
+from linefollow_sim.spec import RunSpec, SimParams
+
+
+def _add_output_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("outputs")
+    g.add_argument("--out", type=Path, required=True, help="output folder")
+    g.add_argument("--no-png", action="store_true", help="do not draw run.png")
+    g.add_argument("--video", action="store_true", help="also film the run: DIR/run.mp4 (H.264)")
+    g.add_argument(
+        "--video-speed",
+        type=bounded_float(0.1, 1000.0, "--video-speed"),
+        default=4.0,
+        help="simulated seconds per video second",
+    )
+    g.add_argument(
+        "--plots",
+        action="store_true",
+        help="also draw DIR/segments.png: each estimator's error on every segment",
+    )
+    g.add_argument(
+        "--telemetry",
+        action="store_true",
+        help="also write DIR/telemetry.csv (true and estimated pose, sensors, duties)",
+    )
+    g.add_argument(
+        "--telemetry-every",
+        type=positive_int,
+        default=1,
+        help="telemetry: one row every K control ticks",
+    )
+    g.add_argument(
+        "--table",
+        action="store_true",
+        help="mapping: print the Point/Type/Explored/Coordinate arrays (Fig. 3)",
+    )
+
+
+def add_run(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "run",
+        help="simulate one mission on a maze file and write its report",
+        formatter_class=HelpFormatter,
+    )
+    p.add_argument("maze", type=Path, help="maze file (TOML, cm)")
+    p.add_argument("--seed", type=seed, default=0, help="seed of the run's random generator")
+    p.add_argument(
+        "--max-time",
+        type=bounded_float(0.01, 1e6, "--max-time"),
+        default=SimParams().max_time_s,
+        help="simulated-time limit, s",
+    )
+    add_robot_options(p)
+    add_builtin_options(p)
+    add_firmware_options(p)
+    _add_output_options(p)
+
+
+def add_rerun(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "rerun",
+        help="run a report's run again from the spec it carries (bit for bit)",
+        formatter_class=HelpFormatter,
+    )
+    p.add_argument("report", type=Path, help="a report.json written by run, rerun or batch")
+    _add_output_options(p)
+
+
+def options_from_args(args: argparse.Namespace) -> RunOptions:
+    sim = SimParams(max_time_s=args.max_time)
+    if args.telemetry:
+        sim = replace(sim, log_period_s=sim.control_period_s * args.telemetry_every)
+    return RunOptions(
+        maze=args.maze,
+        seed=args.seed,
+        robot_file=args.robot,
+        controller_file=args.controller,
+        calibration_file=args.calibration,
+        firmware=args.firmware,
+        firmware_params_file=args.firmware_params,
+        navigator=args.navigator,
+        settings=builtin_settings(args),
+        sim=sim,
+    )
+
+
+def write_outputs(result: RunResult, report: dict[str, Any], args: argparse.Namespace) -> None:
+    """report.json, then what was asked for: run.png, segments.png, telemetry, run.mp4."""
+    out: Path = args.out
+    maze = result.spec.maze
+    write_json(out / "report.json", report)
+    if not args.no_png:
+        from linefollow_sim.render.png import render_run_png  # noqa: PLC0415 - only when drawing
+
+        title = (
+            f"{maze.name}  seed {result.spec.seed}  {report['follower'] or ''}  "
+            f"{report['algorithm']}  {result.status}  {result.sim_time_s:.1f} s  "
+            f"{report['explore']['distance_cm']:.0f} cm"
+        )
+        render_run_png(out / "run.png", maze, result.floor, result.log, title, report)
+    if args.plots:
+        from linefollow_sim.render.plots import segment_errors_png  # noqa: PLC0415
+
+        segment_errors_png(
+            out / "segments.png",
+            report["segments"],
+            f"{maze.name}: length error per segment, by estimator",
+        )
+    if args.telemetry:
+        from linefollow_sim.render.telemetry import write_telemetry_csv  # noqa: PLC0415
+
+        write_telemetry_csv(out / "telemetry.csv", maze, result.log)
+    if args.video:
+        from linefollow_sim.render.video import render_run_video  # noqa: PLC0415
+
+        render_run_video(
+            out / "run.mp4",
+            maze,
+            result.floor,
+            result.log,
+            result.spec.robot,
+            report,
+            speed=args.video_speed,
+        )
+    if args.table and "mapping" in report:
+        print(fig3_table(report["mapping"]))
+
+
+def _finish(spec: RunSpec, args: argparse.Namespace) -> int:
+    result = simulate(spec)
+    report = build_report(result)
+    write_outputs(result, report, args)
+    line = f"{spec.maze.name}: {result.status}"
+    if result.reason:
+        line += f" ({result.reason})"
+    print(
+        f"{line}; {result.sim_time_s:.2f} s simulated in {result.wall_time_s:.2f} s; "
+        f"report in {args.out / 'report.json'}"
+    )
+    return EXIT_OK if result.status == "ok" else EXIT_FAILED
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    return _finish(build_spec(options_from_args(args)), args)
+
+
+def cmd_rerun(args: argparse.Namespace) -> int:
+    path: Path = args.report
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ParamsError(f"{path}: no such file") from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ParamsError(f"{path}: not a JSON report ({exc})") from None
+    if not isinstance(data, dict) or "spec" not in data:
+        raise ParamsError(f"{path}: has no run spec (written by an older version?)")
+    return _finish(RunSpec.from_dict(data["spec"], str(path)), args)

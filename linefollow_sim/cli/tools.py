@@ -1,0 +1,107 @@
+"""``generate`` (random mazes) and ``batch`` (many runs)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from linefollow_sim.cli.common import (
+    EXIT_FAILED,
+    EXIT_OK,
+    HelpFormatter,
+    add_builtin_options,
+    add_firmware_options,
+    add_robot_options,
+    bounded_float,
+    builtin_settings,
+    positive_int,
+    seed,
+)
+from linefollow_sim.errors import ParamsError
+from linefollow_sim.maze import load_maze
+from linefollow_sim.maze.generate import generate_mapping, junction_count, write_maze_toml
+from linefollow_sim.options import RunOptions
+
+
+def add_generate(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "generate",
+        help="write a random valid maze file (loops, dead ends)",
+        formatter_class=HelpFormatter,
+    )
+    p.add_argument("--cols", type=positive_int, default=5, help="grid columns (at least 2)")
+    p.add_argument("--rows", type=positive_int, default=5, help="grid rows (at least 2)")
+    p.add_argument(
+        "--loops",
+        type=bounded_float(0.0, 1.0, "--loops"),
+        default=0.2,
+        help="fraction of the non-tree grid edges added back as loops, 0..1",
+    )
+    p.add_argument("--seed", type=seed, default=0, help="seed of the maze's layout")
+    p.add_argument("-o", "--out", type=Path, required=True, help="maze file to write")
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    try:
+        data = generate_mapping(args.cols, args.rows, args.loops, args.seed)
+    except ValueError as exc:
+        raise ParamsError(str(exc)) from None
+    write_maze_toml(args.out, data)
+    maze = load_maze(args.out)  # what we wrote must load and validate
+    print(
+        f"{args.out}: {len(maze.points)} points ({junction_count(maze)} junctions), "
+        f"{len(maze.edges)} edges, shortest path {maze.shortest_path_length_m() * 100:.0f} cm"
+    )
+    return EXIT_OK
+
+
+def add_batch(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "batch",
+        help="run every maze x seed x parameter combination",
+        formatter_class=HelpFormatter,
+    )
+    p.add_argument("mazes", nargs="+", type=Path, help="maze files or directories of them")
+    p.add_argument("--seeds", type=positive_int, default=1, help="seeds 0..N-1 per combination")
+    p.add_argument(
+        "--set",
+        dest="sets",
+        action="append",
+        default=[],
+        metavar="KEY=V1,V2",
+        help="sweep a parameter, e.g. robot.motor.speed_mismatch=0,0.02,0.05 "
+        "(robot.*, controller.*, mapping.*, sim.*); repeat for a product",
+    )
+    p.add_argument("--workers", type=positive_int, default=1, help="local worker processes")
+    p.add_argument("--scheduler", help="address of a Dask distributed scheduler to run on")
+    p.add_argument("--resume", action="store_true", help="skip the runs already in DIR/runs")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    add_robot_options(p)
+    add_builtin_options(p)
+    add_firmware_options(p)
+
+
+def cmd_batch(args: argparse.Namespace) -> int:
+    from linefollow_sim import batch  # noqa: PLC0415
+
+    base = RunOptions(
+        maze=Path("."),
+        robot_file=args.robot,
+        controller_file=args.controller,
+        calibration_file=args.calibration,
+        firmware=args.firmware,
+        firmware_params_file=args.firmware_params,
+        navigator=args.navigator,
+        settings=builtin_settings(args),
+    )
+    jobs = batch.make_jobs(
+        batch.expand_mazes(args.mazes), args.seeds, batch.parse_sets(args.sets), base
+    )
+    rows = batch.run_batch(
+        jobs, args.out, args.workers, args.scheduler, args.resume, progress=not args.no_progress
+    )
+    print(batch.format_aggregate(batch.aggregate(rows)))
+    ok = sum(r["status"] == "ok" for r in rows)
+    print(f"{ok} of {len(rows)} runs ok; summary in {args.out / 'summary.csv'}")
+    return EXIT_OK if ok == len(rows) == len(jobs) else EXIT_FAILED

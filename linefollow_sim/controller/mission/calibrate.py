@@ -1,0 +1,44 @@
+"""Phase ``calibrate``: sweep the array over the line and record each sensor's min/max.
+
+From rest on the start, the robot turns ``calibrate_sweep_rad`` left, the same right, and
+back to straight (by its encoders), then waits to stand still. Too little contrast on any
+sensor (it never saw both tape and floor) ends the run.
+"""
+
+import math
+
+from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.segments import START
+
+
+class CalibratePhase:
+    name = "calibrate"
+
+    def __init__(self, sweep_rad: float) -> None:
+        self._targets = [sweep_rad, -sweep_rad, 0.0]
+
+    def _rotate_towards(self, m, target_rad: float, duty: float) -> Command | None:
+        err = target_rad - m.odo.rotation_rad
+        if abs(err) < math.radians(1.5):
+            return None
+        # Slow down over the last few degrees so the brake does not overshoot.
+        d = min(duty, max(0.06, 0.5 * abs(err)))
+        d = d if err > 0 else -d
+        return Command(-d, d)
+
+    def step(self, m, raw: tuple) -> Command:
+        m.calibration.update(raw)
+        while self._targets:
+            cmd = self._rotate_towards(m, self._targets[0], m.p.calibrate_duty)
+            if cmd is not None:
+                return cmd
+            self._targets.pop(0)
+        if abs(m.speed.mps) > m.p.stopped_mps:
+            return STOP
+        contrast = m.calibration.contrast()
+        if contrast < m.p.min_contrast_counts:
+            return m.fail(f"calibration saw too little contrast ({contrast} counts)")
+        m.follower.reset()
+        m.open_segment(START)
+        m.go("follow")
+        return STOP

@@ -1,0 +1,97 @@
+"""Phases ``crossing`` and ``to_centre``: read a junction while the array crosses it.
+
+While the array crosses a junction the robot holds the line's direction by its encoders
+(the array cannot steer there). A side branch is the whole half of the array dark; the
+crossing ends when both outermost sensors see floor again. ``probe_ahead_m`` further on,
+any tape under the array is the way on (met 30 degrees off the line, the line ahead sits
+under an outermost sensor). The junction centre is midway between the first and the last
+dark reading, one sensor offset ahead of where the array saw it. Then the navigator
+decides: straight on (back to ``follow``), or drive the axle onto the centre
+(``to_centre``) and turn there. Dark under the whole array for longer than ``end_zone_m``
+is the end zone (phase ``end_zone``).
+"""
+
+from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.mission.events import decide
+from linefollow_sim.controller.vocab import EXPLORE, LEFT, RIGHT, RUNNING, STRAIGHT
+
+
+class CrossingPhase:
+    name = "crossing"
+
+    def __init__(self) -> None:
+        self.begin_s = 0.0  # where the array first saw the crossing
+        self.begin_t = 0.0
+        self.end_s = -1.0  # where both outermost sensors saw floor again (-1: not yet)
+        self.all_dark_s: float | None = None  # where the whole array went dark
+        self.ways: set = set()
+
+    def begin(self, m, t: float, s: float) -> None:
+        self.begin_s = m.edge_s
+        self.begin_t = t
+        m.axis.hold(s, m.odo.rotation_rad)
+        self.end_s = -1.0
+        self.all_dark_s = None
+        self.ways = set()
+
+    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+        p = m.p
+        if mask == m.all_sensors:
+            if self.all_dark_s is None:
+                self.all_dark_s = m.edge_s
+            if s - self.all_dark_s > p.end_zone_m:
+                # The goal point is the end zone's centre, half its size past its edge.
+                goal_ahead = self.all_dark_s - s + m.g.sensor_offset_m
+                goal_ahead += p.end_zone_size_m / 2
+                choice = decide(m, t, frozenset(), goal_ahead, goal=True)
+                m.end_zone.begin(s, self.all_dark_s, choice)
+                m.go("end_zone")
+                return m.hold_axis()
+        else:
+            self.all_dark_s = None
+        if self.end_s < 0:
+            if mask & m.left_group == m.left_group:
+                self.ways.add(LEFT)
+            if mask & m.right_group == m.right_group:
+                self.ways.add(RIGHT)
+            if not mask & m.outer_sensors:
+                self.end_s = m.edge_s
+        elif s >= self.end_s + m.probe_m:
+            if mask:
+                self.ways.add(STRAIGHT)
+            centre_s = 0.5 * (self.begin_s + self.end_s) + m.g.sensor_offset_m
+            choice = decide(m, t, frozenset(self.ways), centre_s - s)
+            if m.status != RUNNING:
+                return STOP
+            if choice == STRAIGHT:
+                if m.stage == EXPLORE:
+                    crossed = s - self.begin_s
+                    lost = (t - self.begin_t) - crossed / m.time_model.cruise_mps
+                    m.time_model.add_turn(STRAIGHT, max(0.0, lost))
+                m.follower.reset()
+                m.ignore_until = s + p.after_turn_ignore_m
+                m.go("follow")
+                return m.following.step(m, t, s, mask, offset)
+            m.to_centre.begin(centre_s, choice)
+            m.go("to_centre")
+        return m.hold_axis()
+
+
+class ToCentrePhase:
+    """Drive the axle onto the junction centre by encoder distance, then turn."""
+
+    name = "to_centre"
+
+    def __init__(self) -> None:
+        self.centre_s = 0.0
+        self.way = ""
+
+    def begin(self, centre_s: float, way: str) -> None:
+        self.centre_s = centre_s
+        self.way = way
+
+    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+        if s >= self.centre_s - m.p.brake_lead_m:
+            m.begin_turn(self.way)
+            return STOP
+        return m.hold_axis()

@@ -1,0 +1,53 @@
+"""Phase ``follow``: a line follower in charge, watching for what comes next.
+
+- half of the array dark (a side branch, a crossing line, the end zone): the crossing
+  begins (phase ``crossing``, in the same tick);
+- no tape under the array for ``gap_m``: the line ended, a dead end. Its point lies half a
+  tape width before where the array lost the tape; the robot turns round there.
+"""
+
+from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.mission.events import decide
+from linefollow_sim.controller.vocab import BACK, RUNNING
+
+
+class FollowPhase:
+    name = "follow"
+
+    def __init__(self) -> None:
+        self.gap_start: float | None = None  # where the array last lost the tape
+
+    def reset(self) -> None:
+        self.gap_start = None
+
+    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+        if s >= m.ignore_until and (
+            mask & m.left_group == m.left_group or mask & m.right_group == m.right_group
+        ):
+            m.crossing.begin(m, t, s)
+            m.go("crossing")
+            return m.crossing.step(m, t, s, mask, offset)
+        if offset is None:
+            if self.gap_start is None:
+                self.gap_start = m.edge_s
+            if s - self.gap_start > m.p.gap_m:
+                # The tape ended: a dead end. Its point lies half a tape width before the
+                # end of the tape, which the array lost at gap_start.
+                ahead = (
+                    self.gap_start
+                    - s
+                    + m.g.sensor_offset_m
+                    - m.p.line_width_m / 2
+                    - m.p.distance.tape_end_lag_m
+                )
+                self.gap_start = None
+                m.axis.hold(s, m.odo.rotation_rad)
+                decide(m, t, frozenset(), ahead)
+                if m.status == RUNNING:
+                    m.begin_turn(BACK)
+                return STOP
+            return m.last_cmd
+        self.gap_start = None
+        m.axis.add(s, m.odo.rotation_rad)
+        left, right = m.follower.command(offset, t, m.odo)
+        return Command(left, right)

@@ -1,0 +1,279 @@
+"""The built-in firmware: the robot's top-level state machine, from power-on to the end zone.
+
+Phases (each in its own module): ``calibrate`` (sweep the array over the line, record
+min/max) -> ``follow`` (a line follower in charge) -> at a junction ``crossing`` (note side
+branches while the array crosses them, drive straight) -> the navigator's decision -> back
+to ``follow`` (straight on) or ``to_centre`` (axle onto the junction centre by encoder
+distance) -> ``stop`` -> ``turn`` (rotate in place until the array acquires the new line)
+-> ``stop`` -> ``follow``. A line that ends is a dead end (turn round). Dark under the
+whole array for longer than a tape width is the end zone (``end_zone``; ``reverse`` out of
+it to go on mapping). ``done`` and ``lost`` end it.
+
+Everything here comes from frames (IR counts, encoder counts, time) and the robot's own
+nominal geometry; the junction positions it reports are its own dead-reckoning estimates.
+A :class:`Mission` is a firmware by the run contract (``step``, ``done``, ...).
+"""
+
+import math
+
+from linefollow_sim.controller.calibration import SensorCalibration
+from linefollow_sim.controller.contract import STOP, Command, Frame, RobotGeometry
+from linefollow_sim.controller.follow import BangBangFollower, PidFollower
+from linefollow_sim.controller.line_sensor import LineSensor
+from linefollow_sim.controller.mapping import MappingNavigator
+from linefollow_sim.controller.mission.calibrate import CalibratePhase
+from linefollow_sim.controller.mission.crossing import CrossingPhase, ToCentrePhase
+from linefollow_sim.controller.mission.end_zone import EndZonePhase, ReversePhase
+from linefollow_sim.controller.mission.following import FollowPhase
+from linefollow_sim.controller.mission.motion import LineAxis, SlewLimiter, WheelSpeed
+from linefollow_sim.controller.mission.params import MissionParams
+from linefollow_sim.controller.mission.turning import StopPhase, TurnPhase
+from linefollow_sim.controller.navigation import HandRuleNavigator, StopAtFirstDeadEnd
+from linefollow_sim.controller.odometry import Odometry
+from linefollow_sim.controller.planning import TimeModel
+from linefollow_sim.controller.preference import PreferenceNavigator
+from linefollow_sim.controller.segments import START, SegmentRecorder
+from linefollow_sim.controller.vocab import EXPLORE, EXPLORED, FAST, LEFT, LOST, RIGHT, RUNNING
+
+PHASES = (
+    "calibrate",
+    "follow",
+    "crossing",
+    "to_centre",
+    "stop",
+    "turn",
+    "end_zone",
+    "reverse",
+    "done",
+    "lost",
+)
+
+
+class _Idle:
+    """``done`` and ``lost``: the robot stands still."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+        return STOP
+
+
+def navigator_for(params: MissionParams):
+    """The built-in navigator that ``params.algorithm`` names."""
+    algorithm = params.algorithm
+    if algorithm == "mapping":
+        return MappingNavigator(params.mapping)
+    if algorithm == "preference":
+        return PreferenceNavigator(params.preference)
+    if algorithm == "measure-line":
+        return StopAtFirstDeadEnd()
+    return HandRuleNavigator(LEFT if algorithm == "left-hand" else RIGHT)
+
+
+class Mission:
+    """The built-in firmware: ``step(frame) -> Command`` once per control tick.
+
+    ``Mission(geometry)`` is the default mapping firmware; ``params`` choose the algorithm,
+    the follower and every speed and guard; ``navigator`` replaces the built-in navigator
+    (any object with the navigator contract of :mod:`linefollow_sim.controller.navigation`).
+    """
+
+    def __init__(
+        self,
+        geometry: RobotGeometry,
+        params: MissionParams | None = None,
+        navigator: object = None,
+    ) -> None:
+        params = params if params is not None else MissionParams()
+        self.g = geometry
+        self.p = params
+        self.navigator = navigator if navigator is not None else navigator_for(params)
+        self.odo = Odometry(geometry)
+        self.calibration = SensorCalibration(geometry.sensor_count)
+        self.line = LineSensor(self.calibration, geometry.lateral_offsets_m())
+        self.follower = (
+            PidFollower(params.pid)
+            if params.follower == "pid"
+            else BangBangFollower(params.bangbang)
+        )
+        n = geometry.sensor_count
+        self.mid_sensor = (n - 1) / 2
+        self.left_group = (1 << (n // 2)) - 1  # sensors 0 .. n/2-1
+        self.right_group = ((1 << n) - 1) ^ ((1 << (n - n // 2)) - 1)
+        self.all_sensors = (1 << n) - 1
+        self.outer_sensors = 1 | 1 << (n - 1)
+        # The probe must come before the junction centre, which the axle reaches one sensor
+        # offset after the array, less half a tape, less the braking lead: on a robot whose
+        # array sits closer to the axle the probe comes sooner.
+        self.probe_m = min(
+            params.probe_ahead_m,
+            geometry.sensor_offset_m - params.line_width_m / 2 - params.brake_lead_m - 0.003,
+        )
+        self.stage = EXPLORE
+        self.status = RUNNING
+        self.reason = ""
+        self.junctions: list = []
+        self.recorder = SegmentRecorder()
+        self.time_model = TimeModel()  # measured while exploring, for time-optimal plans
+        self.speed = WheelSpeed()
+        self.axis = LineAxis(params.axis_window_m)
+        self.slew = SlewLimiter(params.max_duty_rate_per_s)
+        self.seg_t0 = 0.0
+        self.turn_t0 = 0.0
+        self.turn_kind = ""
+        self.reopen: tuple | None = None  # (event, s of point, was back): next segment's start
+        self.ignore_until = 0.0
+        self.last_cmd = STOP
+        self.now = 0.0
+        self.edge_s = 0.0
+        self._tick_s = 0.0
+        # The phases; each keeps its own state.
+        self.calibrating = CalibratePhase(params.calibrate_sweep_rad)
+        self.following = FollowPhase()
+        self.crossing = CrossingPhase()
+        self.to_centre = ToCentrePhase()
+        self.stopping = StopPhase()
+        self.turning = TurnPhase()
+        self.end_zone = EndZonePhase()
+        self.reversing = ReversePhase()
+        self._phases = {}
+        for ph in (
+            self.following,
+            self.crossing,
+            self.to_centre,
+            self.stopping,
+            self.turning,
+            self.end_zone,
+            self.reversing,
+            _Idle("done"),
+            _Idle("lost"),
+        ):
+            self._phases[ph.name] = ph
+        self.phase = "calibrate"
+        self._current = None
+
+    # -- the contract ------------------------------------------------------------------
+    @property
+    def done(self) -> bool:
+        """Stopped for good: finished, or failed."""
+        return self.status != RUNNING and self.status != EXPLORED
+
+    @property
+    def waiting_for_start(self) -> bool:
+        """The exploration stopped in the end zone: waiting for the start button."""
+        return self.status == EXPLORED
+
+    def pose_estimate(self) -> tuple:
+        """Dead-reckoned (x_m, y_m, heading_rad), start (0, 0) heading north."""
+        odo = self.odo
+        return odo.x_m, odo.y_m, odo.heading_rad
+
+    def step(self, frame: Frame) -> Command:
+        """One control tick: update odometry and sensing, run the phase, return duties."""
+        odo = self.odo
+        odo.update(frame)
+        t = frame[0]
+        self.now = t
+        s = odo.distance_m
+        # A reading changed somewhere between the last tick and this one: the midpoint is
+        # the unbiased estimate of where (half a tick of travel, ~0.5 mm at 0.5 m/s).
+        self.edge_s = 0.5 * (self._tick_s + s)
+        self._tick_s = s
+        self.speed.add(t, odo.left_m, odo.right_m)
+        self.recorder.tick(odo)
+        if self.status == EXPLORED and frame[4]:
+            self.start_fast_run()
+        if self.status != RUNNING:
+            return STOP
+        if self.phase == "calibrate":
+            cmd = self.calibrating.step(self, frame[1])
+        else:
+            mask, offset = self.line.sense(frame[1])
+            cmd = self._current.step(self, t, s, mask, offset)
+        self.last_cmd = cmd
+        return self.slew.limit(cmd, t)
+
+    # -- what the phases share -----------------------------------------------------------
+    def go(self, phase: str) -> None:
+        self.phase = phase
+        self._current = self._phases[phase]
+
+    def fail(self, reason: str, status: str = LOST) -> Command:
+        """End the run here with ``status`` (lost, outside_class, ...) and ``reason``."""
+        self.status = status
+        self.reason = reason
+        self.go("lost")
+        return STOP
+
+    def axle_ahead(self, ahead_m: float) -> tuple:
+        h = self.odo.heading_rad
+        return self.odo.x_m + ahead_m * math.cos(h), self.odo.y_m + ahead_m * math.sin(h)
+
+    def open_segment(self, start_event: int, offset_m: float = 0.0) -> None:
+        f = self.follower
+        counts = (f.right_turns, f.left_turns, len(f.rotations))
+        self.recorder.open(self.odo, counts, start_event, self.stage, offset_m)
+        self.seg_t0 = self.now
+
+    def close_segment(self, end_event: int, offset_m: float):
+        f = self.follower
+        return self.recorder.close(
+            self.odo, (f.right_turns, f.left_turns, f.rotations), end_event, offset_m
+        )
+
+    def hold_axis(self) -> Command:
+        """Drive at junction speed along the line's direction, by the encoders.
+
+        Where the array cannot steer (crossing a junction, onto its centre, into the end
+        zone), hold the mean heading the follower kept before it.
+        """
+        err = self.axis.held_rad - self.odo.rotation_rad
+        u = max(-0.15, min(0.15, self.p.heading_gain_per_rad * err))
+        d = self.p.junction_duty
+        return Command(d - u, d + u)
+
+    def begin_turn(self, way: str) -> None:
+        self.stopping.pending = way
+        self.turn_kind = way
+        self.turn_t0 = self.now
+        self.go("stop")
+
+    def start_fast_run(self, start_offset_m: float = 0.0) -> None:
+        """The start button, pressed after the robot was put back on the start; or the
+        robot's own start after driving back (the start point then ``start_offset_m``
+        ahead of the axle, negative: behind)."""
+        self.odo = Odometry(self.g)
+        self.speed.clear()
+        self.axis.clear()  # headings of the old odometry mean nothing to the new one
+        self.axis.held_rad = 0.0
+        self.navigator.start_fast_run()
+        self.follower.reset()
+        self.stage = FAST
+        self.status = RUNNING
+        self.following.reset()
+        self.ignore_until = 0.0
+        self.stopping.pending = ""
+        self.reopen = None
+        self._tick_s = self.edge_s = 0.0
+        self.open_segment(START, start_offset_m)
+        self.go("follow")
+
+    # -- reporting ---------------------------------------------------------------------
+    def report(self) -> dict:
+        """The firmware's own account of the run (its frame: start (0, 0), north up)."""
+        nav = self.navigator
+        return {
+            "status": self.status,
+            "reason": self.reason,
+            "phase": self.phase,
+            "junctions": [j.as_dict() for j in self.junctions],
+            "corrective_turns": {
+                "right": self.follower.right_turns,
+                "left": self.follower.left_turns,
+            },
+            "segments": [seg.as_dict() for seg in self.recorder.segments],
+            "time_model": self.time_model.as_dict(),
+            "navigator_name": nav.name,
+            "navigator": nav.report(),
+        }

@@ -1,0 +1,197 @@
+"""The built-in firmware's parameters: speeds, distances, guards, follower and navigator.
+
+Distances in m, angles in rad, duties -1..1. Every value is checked when the object is
+built (see :mod:`linefollow_sim.controller.params`).
+"""
+
+import math
+
+from linefollow_sim.controller.distance import ESTIMATORS, DistanceCalibration
+from linefollow_sim.controller.follow import BangBangParams, PidParams
+from linefollow_sim.controller.mapping import MappingParams
+from linefollow_sim.controller.params import Param, Params
+
+ALGORITHMS = ("mapping", "preference", "left-hand", "right-hand", "measure-line")
+FOLLOWERS = ("pid", "bangbang")
+
+
+def _duty(name: str, default: float, doc: str) -> Param:
+    return Param(name, default, "duty", doc, lo=0.0, hi=1.0, lo_open=True)
+
+
+def _angle(name: str, degrees: float, doc: str, hi: float = 2 * math.pi) -> Param:
+    return Param(name, math.radians(degrees), "rad", doc, lo=0.0, hi=hi, lo_open=True)
+
+
+def _length(name: str, default: float, doc: str, hi: float = 0.5, lo_open: bool = True) -> Param:
+    return Param(name, default, "m", doc, lo=0.0, hi=hi, lo_open=lo_open)
+
+
+class MissionParams(Params):
+    """Everything the built-in firmware (:class:`Mission`) can be told. See FIELDS."""
+
+    FIELDS = (
+        Param(
+            "algorithm",
+            "mapping",
+            "",
+            "how the robot explores: Section III mapping, Section II preference array, a "
+            "hand rule with path reduction, or one calibration line",
+            choices=ALGORITHMS,
+        ),
+        Param(
+            "preference",
+            "left",
+            "",
+            "Section II sequence: left (Left-Front-Right-Down) or right (Right-Front-Left-Down)",
+            choices=("left", "right"),
+        ),
+        Param("mapping", None, "", "Section III/IV mapping settings", cls=MappingParams),
+        Param("follower", "pid", "", "line follower", choices=FOLLOWERS),
+        Param("pid", None, "", "PID follower", cls=PidParams),
+        Param("bangbang", None, "", "the paper's bang-bang follower", cls=BangBangParams),
+        _length("line_width_m", 0.019, "tape width the firmware expects (3/4 inch)", hi=0.1),
+        _length(
+            "end_zone_size_m",
+            0.12,
+            "side of the rules' end-zone square; its centre is the goal point",
+            hi=1.0,
+        ),
+        # Section V constants (fitted by `linefollow-sim calibrate`) and the estimator the
+        # mapping uses for segment lengths.
+        Param("distance", None, "", "Section V distance constants", cls=DistanceCalibration),
+        Param(
+            "distance_estimator",
+            "odometry",
+            "",
+            "segment length estimator the mapping uses",
+            choices=ESTIMATORS,
+        ),
+        _angle("calibrate_sweep_rad", 55.0, "sensor calibration: sweep this far each way", math.pi),
+        _duty("calibrate_duty", 0.25, "sensor calibration sweep duty"),
+        Param(
+            "min_contrast_counts",
+            150,
+            "counts",
+            "calibration fails below this max - min on any sensor",
+            lo=1,
+            hi=1 << 24,
+        ),
+        _duty("junction_duty", 0.25, "speed while crossing a junction and driving onto it"),
+        _duty("turn_duty", 0.30, "turning in place"),
+        _duty("turn_slow_duty", 0.15, "turning once the new line is in sight (less overshoot)"),
+        _length("gap_m", 0.012, "no tape under the array for this long: the line ended", 0.2),
+        _length("end_zone_m", 0.035, "all dark for longer than this: the end zone"),
+        # Past a crossing, where to look for a way straight on: far enough that the centre
+        # sensors have left a crossing tape met at 15 deg (the outer ones leave it up to
+        # 3.5 pitches * tan(15 deg) = 9 mm earlier), short of the junction centre.
+        _length(
+            "probe_ahead_m", 0.02, "past a crossing, look this far on for a way straight on", 0.2
+        ),
+        _length(
+            "brake_lead_m", 0.004, "start braking this far before the junction centre", 0.1, False
+        ),
+        _length(
+            "end_zone_drive_m",
+            0.05,
+            "after the end zone is seen, drive the axle into it",
+            0.5,
+            False,
+        ),
+        Param(
+            "stopped_mps",
+            0.02,
+            "m/s",
+            "below this wheel speed the robot counts as stopped",
+            lo=0.0,
+            hi=1.0,
+            lo_open=True,
+        ),
+        _angle("min_turn_rad", 45.0, "a turn takes a line no sooner than this"),
+        _angle("max_turn_rad", 150.0, "a turn that found no line by this is lost"),
+        _angle("min_back_rad", 150.0, "turning round takes a line no sooner than this"),
+        _angle("max_back_rad", 250.0, "turning round that found no line by this is lost"),
+        _length(
+            "after_turn_ignore_m", 0.01, "after a turn, ignore junctions this long", 0.5, False
+        ),
+        # Turn guards are measured from the line's direction, the mean encoder heading over
+        # this much following before the junction, not from the heading the robot happened
+        # to have (the bang-bang follower meets junctions up to 20 degrees off the line).
+        _length(
+            "axis_window_m",
+            0.10,
+            "the line's direction: mean heading over this much following",
+            1.0,
+        ),
+        Param(
+            "heading_gain_per_rad",
+            1.0,
+            "1/rad",
+            "duty difference per rad of heading error while holding the line's direction",
+            lo=0.0,
+            hi=100.0,
+        ),
+        # A 3pi+ motor's stall force is about four times the tyre's grip, so a duty step
+        # spins the wheel and the encoders count ground not covered; 8/s (0 to 0.45 in
+        # 56 ms) keeps most of a start within the grip.
+        Param(
+            "max_duty_rate_per_s",
+            8.0,
+            "1/s",
+            "how fast a wheel's duty may grow",
+            lo=0.0,
+            hi=1e6,
+            lo_open=True,
+        ),
+        # A solver that has driven this far is taken to be circling a loop it cannot handle
+        # (status outside_class), whatever its own loop check says. Not for navigators that
+        # map loops (the mapping): their exploration ends by itself.
+        Param(
+            "max_explore_m",
+            60.0,
+            "m",
+            "exploration budget of the solvers that cannot handle loops",
+            lo=0.0,
+            hi=1e5,
+            lo_open=True,
+        ),
+    )
+    algorithm: str
+    preference: str
+    mapping: MappingParams
+    follower: str
+    pid: PidParams
+    bangbang: BangBangParams
+    line_width_m: float
+    end_zone_size_m: float
+    distance: DistanceCalibration
+    distance_estimator: str
+    calibrate_sweep_rad: float
+    calibrate_duty: float
+    min_contrast_counts: int
+    junction_duty: float
+    turn_duty: float
+    turn_slow_duty: float
+    gap_m: float
+    end_zone_m: float
+    probe_ahead_m: float
+    brake_lead_m: float
+    end_zone_drive_m: float
+    stopped_mps: float
+    min_turn_rad: float
+    max_turn_rad: float
+    min_back_rad: float
+    max_back_rad: float
+    after_turn_ignore_m: float
+    axis_window_m: float
+    heading_gain_per_rad: float
+    max_duty_rate_per_s: float
+    max_explore_m: float
+
+    def validate(self) -> None:
+        if self.min_turn_rad >= self.max_turn_rad:
+            raise ValueError("min_turn_rad must be below max_turn_rad")
+        if self.min_back_rad >= self.max_back_rad:
+            raise ValueError("min_back_rad must be below max_back_rad")
+        if self.turn_slow_duty > self.turn_duty:
+            raise ValueError("turn_slow_duty must not exceed turn_duty")

@@ -1,0 +1,124 @@
+"""What a user can say about a run, on the command line or in a batch, and the spec it makes.
+
+:class:`RunOptions` holds the run's files and choices as given (paths, names, dotted
+overrides); :func:`build_spec` loads and checks them and returns the :class:`RunSpec`.
+The CLI's ``run``, ``batch``, the experiments and the tests all go through here, so a run
+is assembled in one place and every default lives in one place (the parameter classes).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from linefollow_sim.controller.distance import DistanceCalibration
+from linefollow_sim.controller.mission.params import MissionParams
+from linefollow_sim.errors import ParamsError
+from linefollow_sim.maze import load_maze
+from linefollow_sim.maze.model import Maze
+from linefollow_sim.robot.params import RobotParams, load_robot_params
+from linefollow_sim.sim.firmware import load_class
+from linefollow_sim.spec import BUILTIN, FirmwareSpec, RunSpec, SimParams
+from linefollow_sim.toml_params import load_params, read_toml, replace_path
+
+# Built-in firmware settings a command-line flag may set: flag name -> MissionParams path.
+BUILTIN_SETTINGS = {
+    "algorithm": "algorithm",
+    "follower": "follower",
+    "preference": "preference",
+    "objective": "mapping.objective",
+    "tolerance_m": "mapping.tolerance_m",
+    "return_to_start": "mapping.return_to_start",
+    "distance": "distance_estimator",
+}
+OVERRIDE_ROOTS = ("robot", "controller", "mapping", "sim")
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """A run as the user describes it. Paths are files to load; ``None`` is the default."""
+
+    maze: Path | Maze
+    seed: int = 0
+    robot_file: Path | None = None
+    controller_file: Path | None = None  # the built-in firmware's parameters (TOML)
+    calibration_file: Path | None = None  # Section V constants (from `calibrate`)
+    firmware: str = BUILTIN  # or path/to/file.py:Class, or package.module:Class
+    firmware_params_file: Path | None = None  # a firmware's own parameters (TOML)
+    navigator: str = ""  # built-in only: a path/to/file.py:Class navigator
+    settings: tuple[tuple[str, Any], ...] = ()  # (BUILTIN_SETTINGS key, value)
+    overrides: tuple[
+        tuple[str, Any], ...
+    ] = ()  # (robot.x.y | controller.x | mapping.x | sim.x, value)
+    sim: SimParams = field(default_factory=SimParams)
+
+
+def _maze(options: RunOptions) -> Maze:
+    return options.maze if isinstance(options.maze, Maze) else load_maze(options.maze)
+
+
+def build_mission(options: RunOptions) -> MissionParams:
+    """The built-in firmware's parameters: file, then calibration, settings, overrides."""
+    mission: Any = (
+        load_params(MissionParams, options.controller_file)
+        if options.controller_file
+        else MissionParams()
+    )
+    if options.calibration_file:
+        mission = mission.replace(
+            distance=load_params(DistanceCalibration, options.calibration_file)
+        )
+    for key, value in options.settings:
+        mission = replace_path(mission, BUILTIN_SETTINGS[key], value)
+    for key, value in options.overrides:
+        head, _, rest = key.partition(".")
+        if head == "controller":
+            mission = replace_path(mission, rest, value)
+        elif head == "mapping":
+            mission = replace_path(mission, key, value)
+    return mission  # type: ignore[no-any-return]
+
+
+def build_spec(options: RunOptions) -> RunSpec:
+    """Load every file the options name, apply the settings and overrides, check them all."""
+    builtin = options.firmware == BUILTIN
+    if not builtin:
+        given = [
+            name
+            for name, v in (
+                ("--controller", options.controller_file),
+                ("--calibration", options.calibration_file),
+                ("--navigator", options.navigator),
+            )
+            if v
+        ]
+        given += [f"--{k.replace('_', '-')}" for k, _ in options.settings]
+        given += [k for k, _ in options.overrides if k.split(".")[0] in ("controller", "mapping")]
+        if given:
+            raise ParamsError(
+                f"{', '.join(given)}: only for the built-in firmware, not {options.firmware}"
+            )
+    elif options.firmware_params_file:
+        raise ParamsError("--firmware-params is for a firmware of your own (--firmware FILE:CLASS)")
+    robot = load_robot_params(options.robot_file) if options.robot_file else RobotParams()
+    sim = options.sim
+    for key, value in options.overrides:
+        head, _, rest = key.partition(".")
+        if head not in OVERRIDE_ROOTS or not rest:
+            raise ParamsError(
+                f"{key!r}: keys start with {', '.join(r + '.' for r in OVERRIDE_ROOTS)}"
+            )
+        if head == "robot":
+            robot = replace_path(robot, rest, value)
+        elif head == "sim":
+            sim = replace_path(sim, rest, value)
+    if builtin:
+        if options.navigator:
+            load_class(options.navigator, "navigator")  # a bad reference: now, not mid-run
+        firmware = FirmwareSpec(BUILTIN, build_mission(options), options.navigator)
+    else:
+        load_class(options.firmware)
+        params = read_toml(options.firmware_params_file) if options.firmware_params_file else None
+        firmware = FirmwareSpec(options.firmware, params)
+    return RunSpec(_maze(options), robot, firmware, None, sim, options.seed)

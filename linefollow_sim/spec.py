@@ -1,0 +1,223 @@
+"""One run, fully described: the only input of :func:`linefollow_sim.simulate`.
+
+A :class:`RunSpec` names the maze, the robot's physics (true figures and tolerances), the
+firmware and its parameters, the nominal geometry the firmware is told, the simulation's
+time stepping and limits, and the seed of the run's one random generator. The same spec
+gives the same run, bit for bit; a report carries its spec (:meth:`RunSpec.to_dict`), so
+``linefollow-sim rerun`` reproduces it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from linefollow_sim.controller.contract import RobotGeometry
+from linefollow_sim.controller.mission.params import MissionParams
+from linefollow_sim.errors import ParamsError
+from linefollow_sim.maze.format import maze_from_mapping
+from linefollow_sim.maze.model import Maze
+from linefollow_sim.robot.params import RobotParams
+from linefollow_sim.toml_params import from_mapping, params_as_dict
+
+BUILTIN = "builtin"
+SPEC_VERSION = 1
+
+
+@dataclass(frozen=True, slots=True)
+class SimParams:
+    """Time stepping and limits of a run (seconds)."""
+
+    dt_s: float = field(
+        default=0.001, metadata={"unit": "s", "doc": "physics step", "lo": 1e-5, "hi": 0.01}
+    )
+    control_period_s: float = field(
+        default=0.002,
+        metadata={
+            "unit": "s",
+            "doc": "control tick (500 Hz, as a 3pi+ line follower runs)",
+            "lo": 1e-5,
+            "hi": 0.1,
+        },
+    )
+    max_time_s: float = field(
+        default=1800.0,
+        metadata={
+            "unit": "s",
+            "doc": "simulated-time limit: the run times out after this",
+            "lo": 0.01,
+            "hi": 1e6,
+        },
+    )
+    log_period_s: float = field(
+        default=0.01,
+        metadata={"unit": "s", "doc": "one log row this often", "lo": 1e-5, "hi": 10.0},
+    )
+    raster_resolution_m: float = field(
+        default=0.001, metadata={"unit": "m", "doc": "floor raster pixel", "lo": 1e-4, "hi": 0.01}
+    )
+    off_floor_margin_m: float = field(
+        default=0.05,
+        metadata={
+            "unit": "m",
+            "doc": "beyond the raster by this much the robot is lost",
+            "lo": 0.0,
+            "hi": 10.0,
+        },
+    )
+    fast_run: bool = field(
+        default=True,
+        metadata={"doc": "when the firmware waits for the start, put it back and press the button"},
+    )
+
+    def __post_init__(self) -> None:
+        from linefollow_sim.toml_params import check_fields  # noqa: PLC0415
+
+        check_fields(self)
+        if self.control_period_s < self.dt_s:
+            raise ValueError("control_period_s must be at least dt_s")
+
+
+@dataclass(frozen=True, slots=True)
+class FirmwareSpec:
+    """Which firmware runs, and with what.
+
+    ``source``: ``"builtin"`` (the built-in :class:`Mission`), a Python file and class
+    (``path/to/file.py:ClassName``) or an importable module and class (``pkg.mod:Class``).
+    ``params``: for the built-in, a :class:`MissionParams` (None: defaults); for others,
+    a JSON-ready dict handed to the constructor as its second argument (None: none).
+    ``navigator``: built-in only, a ``file.py:Class`` navigator replacing the built-in one,
+    built with ``navigator_params`` (a dict) if given.
+    """
+
+    source: str | type = BUILTIN
+    params: Any = None
+    navigator: str | type = ""
+    navigator_params: Any = None
+
+    @property
+    def builtin(self) -> bool:
+        return self.source == BUILTIN
+
+    def mission_params(self) -> MissionParams:
+        """The built-in firmware's parameters (defaults when none were given)."""
+        if not self.builtin:
+            raise ValueError("only the built-in firmware has MissionParams")
+        return self.params if self.params is not None else MissionParams()
+
+    def to_dict(self) -> dict[str, Any]:
+        params = self.params.as_dict() if isinstance(self.params, MissionParams) else self.params
+        source = class_ref(self.source)
+        out: dict[str, Any] = {"source": source, "params": params}
+        if self.navigator:
+            out["navigator"] = class_ref(self.navigator)
+            out["navigator_params"] = self.navigator_params
+        for ref in (source, out.get("navigator", "")):
+            digest = _file_digest(ref)
+            if digest:
+                out.setdefault("sha256", {})[ref] = digest
+        return out
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> FirmwareSpec:
+        source = d.get("source", BUILTIN)
+        params = d.get("params")
+        if source == BUILTIN and params is not None:
+            params = _mission_params(params)
+        return cls(source, params, d.get("navigator", ""), d.get("navigator_params"))
+
+
+def _mission_params(data: dict[str, Any]) -> MissionParams:
+    try:
+        return MissionParams.from_dict(data)  # type: ignore[return-value]
+    except ValueError as exc:
+        raise ParamsError(f"firmware params: {exc}") from None
+
+
+def class_ref(source: str | type) -> str:
+    """A reference a report can carry: ``file.py:Class`` for a class defined in a file."""
+    if isinstance(source, str):
+        return source
+    module = sys.modules.get(source.__module__)
+    path = getattr(module, "__file__", None)
+    if path and "." not in source.__qualname__:
+        return f"{path}:{source.__qualname__}"
+    return f"{source.__module__}:{source.__qualname__}"
+
+
+def _file_digest(ref: str) -> str:
+    """sha256 of the file a ``file.py:Class`` reference names ("" for anything else)."""
+    path = ref.rpartition(":")[0] if ":" in ref else ""
+    if not path.endswith(".py"):
+        return ""
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except OSError:
+        return ""
+
+
+@dataclass(frozen=True, slots=True)
+class RunSpec:
+    """Everything one run needs. ``geometry`` None: the robot file's nominal figures."""
+
+    maze: Maze
+    robot: RobotParams = field(default_factory=RobotParams)
+    firmware: FirmwareSpec = field(default_factory=FirmwareSpec)
+    geometry: RobotGeometry | None = None
+    sim: SimParams = field(default_factory=SimParams)
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise ParamsError(f"seed must be a whole number >= 0, got {self.seed!r}")
+
+    def firmware_geometry(self) -> RobotGeometry:
+        """What the firmware is told about the robot: nominal figures, never the truth."""
+        return self.geometry if self.geometry is not None else self.robot.nominal_geometry()
+
+    def replace(self, **changes: Any) -> RunSpec:
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready; :meth:`from_dict` rebuilds an equal spec."""
+        return {
+            "version": SPEC_VERSION,
+            "maze": {"file": self.maze.source, "data": self.maze.data},
+            "robot": params_as_dict(self.robot),
+            "firmware": self.firmware.to_dict(),
+            "geometry": self.geometry.as_dict() if self.geometry is not None else None,
+            "sim": params_as_dict(self.sim),
+            "seed": self.seed,
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any], where: str = "spec") -> RunSpec:
+        """Rebuild a spec from :meth:`to_dict`'s output (e.g. a report's ``spec``)."""
+        try:
+            if d.get("version") != SPEC_VERSION:
+                raise ParamsError(
+                    f"{where}: spec version {d.get('version')!r}, expected {SPEC_VERSION}"
+                )
+            maze_d = d["maze"]
+            if not maze_d.get("data"):
+                raise ParamsError(f"{where}: the spec's maze has no data to rebuild it from")
+            maze = maze_from_mapping(maze_d["data"], maze_d.get("file") or "<spec>")
+            geometry = None
+            if d.get("geometry") is not None:
+                geometry = RobotGeometry.from_dict(d["geometry"])
+            return cls(
+                maze=maze,
+                robot=from_mapping(RobotParams, d["robot"], where, "robot"),
+                firmware=FirmwareSpec.from_dict(d["firmware"]),
+                geometry=geometry,  # type: ignore[arg-type]
+                sim=from_mapping(SimParams, d["sim"], where, "sim"),
+                seed=d["seed"],
+            )
+        except (KeyError, TypeError, AttributeError) as exc:
+            raise ParamsError(f"{where}: not a run spec ({type(exc).__name__}: {exc})") from None
+        except ValueError as exc:
+            raise ParamsError(f"{where}: {exc}") from None
