@@ -148,9 +148,9 @@ def expand_mazes(paths: list[Path]) -> list[Path]:
 
 def run_job(job: Job) -> dict[str, Any]:
     """Run one job; always returns a summary row (errors included). Worker side."""
-    from linefollow_sim.evaluation.report import build_report  # noqa: PLC0415
-    from linefollow_sim.options import build_spec  # noqa: PLC0415
-    from linefollow_sim.sim.loop import simulate  # noqa: PLC0415
+    from linefollow_sim.evaluation.report import build_report
+    from linefollow_sim.options import build_spec
+    from linefollow_sim.sim.loop import simulate
 
     row: dict[str, Any] = {
         "job": job.ident,
@@ -187,7 +187,7 @@ def run_job(job: Job) -> dict[str, Any]:
 
 
 def _write_row(runs_dir: Path, row: dict[str, Any]) -> None:
-    from linefollow_sim.evaluation.report import write_json  # noqa: PLC0415
+    from linefollow_sim.evaluation.report import write_json
 
     write_json(runs_dir / f"{row['job']}.json", row)
 
@@ -237,7 +237,7 @@ def run_batch(
 
 def _progress(total: int, already: int, show: bool) -> Callable[[dict[str, Any]], None]:
     try:
-        from tqdm import tqdm  # noqa: PLC0415
+        from tqdm import tqdm
     except ImportError:  # pragma: no cover - tqdm is a dependency
         tqdm = None
     if not show or tqdm is None:
@@ -254,8 +254,8 @@ def _progress(total: int, already: int, show: bool) -> Callable[[dict[str, Any]]
 
 
 def _run_pool(jobs: list[Job], workers: int, finished: Callable[[dict[str, Any]], None]) -> None:
-    from concurrent.futures import ProcessPoolExecutor, as_completed  # noqa: PLC0415
-    from concurrent.futures.process import BrokenProcessPool  # noqa: PLC0415
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures.process import BrokenProcessPool
 
     with ProcessPoolExecutor(max_workers=workers) as pool:
         futures = {pool.submit(run_job, j): j for j in jobs}
@@ -269,7 +269,7 @@ def _run_pool(jobs: list[Job], workers: int, finished: Callable[[dict[str, Any]]
 
 def _run_dask(jobs: list[Job], address: str, finished: Callable[[dict[str, Any]], None]) -> None:
     try:
-        from distributed import Client, as_completed  # noqa: PLC0415
+        from distributed import Client, as_completed
     except ImportError:
         raise ParamsError(
             "--scheduler needs dask's distributed package: pip install 'linefollow-sim[dask]'"
@@ -329,7 +329,7 @@ def format_aggregate(agg: dict[str, dict[str, dict[str, float]]]) -> str:
 
 
 def write_summaries(out: Path, rows: list[dict[str, Any]]) -> None:
-    from linefollow_sim.evaluation.report import write_json  # noqa: PLC0415
+    from linefollow_sim.evaluation.report import write_json
 
     agg = aggregate(rows)
     write_json(out / "summary.json", {"runs": rows, "aggregate": agg})

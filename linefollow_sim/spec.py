@@ -75,7 +75,7 @@ class SimParams:
     )
 
     def __post_init__(self) -> None:
-        from linefollow_sim.toml_params import check_fields  # noqa: PLC0415
+        from linefollow_sim.toml_params import check_fields
 
         check_fields(self)
         if self.control_period_s < self.dt_s:

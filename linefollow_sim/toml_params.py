@@ -14,6 +14,7 @@ in range; every error names the file, the table and the key.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import tomllib
 import typing
@@ -70,6 +71,7 @@ def read_toml(path: Path, error: type[Exception] = ParamsError) -> dict[str, Any
         raise error(f"{path}: {exc}") from None
 
 
+@functools.cache
 def fields_of(cls: type) -> list[FieldInfo]:
     """The keys of a parameter class, in declaration order."""
     if isinstance(cls, type) and issubclass(cls, Params):
@@ -197,6 +199,10 @@ def from_mapping(cls: type[T], data: Any, where: str, table: str = "") -> T:
     here = f"{where}: [{table}]" if table else f"{where}:"
     if not isinstance(data, dict):
         raise ParamsError(f"{here} expected a table, got {data!r}")
+    for dotted, hint in getattr(cls, "MOVED", {}).items():
+        head, _, key = dotted.partition(".")
+        if isinstance(data.get(head), dict) and key in data[head]:
+            raise ParamsError(f"{where}: [{head}] {key} has moved: set {hint}")
     infos = {i.name: i for i in fields_of(cls)}
     unknown = sorted(set(data) - set(infos))
     if unknown:

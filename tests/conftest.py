@@ -49,3 +49,27 @@ def report_builtin(maze, seed: int = 0, robot=None, **mission) -> dict:
     from linefollow_sim.evaluation.report import build_report
 
     return build_report(run_builtin(maze, seed, robot, **mission))
+
+
+def exact_robot(**tables):
+    """A robot built exactly to its nominal figures (no manufacturing spread)."""
+    from linefollow_sim.robot.params import RobotParams, ToleranceParams
+
+    zero = ToleranceParams(
+        wheel_diameter_sd=0.0,
+        wheel_diameter_common_sd=0.0,
+        wheel_base_sd_m=0.0,
+        sensor_pitch_sd=0.0,
+        sensor_offset_sd_m=0.0,
+        sensor_lateral_sd_m=0.0,
+    )
+    return RobotParams(tolerance=zero, **tables)
+
+
+def nominal_truth(robot=None):
+    """The true figures of an exact robot: its nominal ones."""
+    import numpy as np
+
+    from linefollow_sim.robot.params import RobotTruth
+
+    return RobotTruth.draw(robot or exact_robot(), np.random.default_rng(0))

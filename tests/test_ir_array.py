@@ -11,8 +11,8 @@ import pytest
 from linefollow_sim.floor import rasterise
 from linefollow_sim.maze import load_maze
 from linefollow_sim.robot.ir_array import IRArray
-from linefollow_sim.robot.params import IRArrayParams
-from tests.conftest import MAZES
+from linefollow_sim.robot.params import ActualParams, IRArrayParams
+from tests.conftest import MAZES, exact_robot, nominal_truth
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +23,7 @@ def corners():
 
 def test_sensor_over_tape_reads_dark_and_over_floor_light(corners):
     maze, floor = corners
-    ir = IRArray(IRArrayParams(), floor, np.random.default_rng(3))
+    ir = IRArray(IRArrayParams(), nominal_truth(), floor, np.random.default_rng(3))
     # Robot on S-A (x = 0) heading north, 20 cm up: the middle two sensors straddle the tape.
     raw = ir.read(0.0, 0.2, math.pi / 2)
     assert len(raw) == 8
@@ -39,16 +39,27 @@ def test_sensor_over_tape_reads_dark_and_over_floor_light(corners):
 def test_positions_are_ahead_of_the_axle_and_left_first(corners):
     _, floor = corners
     p = IRArrayParams()
-    ir = IRArray(p, floor, np.random.default_rng(0))
+    ir = IRArray(p, nominal_truth(), floor, np.random.default_rng(0))
     pos = ir.sensor_positions(0.0, 0.0, math.pi / 2)
     assert pos[0][0] < pos[-1][0]  # heading north, sensor 0 is west (left)
-    assert all(y == pytest.approx(p.forward_offset_m) for _, y in pos)
-    assert pos[1][0] - pos[0][0] == pytest.approx(p.pitch_m)
+    truth = nominal_truth()
+    assert all(y == pytest.approx(truth.sensor_offset_m) for _, y in pos)
+    assert pos[1][0] - pos[0][0] == pytest.approx(truth.sensor_pitch_m)
+
+
+def test_the_array_reads_where_the_robot_truly_carries_it(corners):
+    """A sensor board mounted 2 mm to the left moves every sensor's footprint by 2 mm."""
+    _, floor = corners
+    shifted = nominal_truth(exact_robot(actual=ActualParams(sensor_lateral_m=0.002)))
+    a = IRArray(IRArrayParams(), nominal_truth(), floor, np.random.default_rng(0))
+    b = IRArray(IRArrayParams(), shifted, floor, np.random.default_rng(0))
+    for (xa, ya), (xb, yb) in zip(a.sensor_positions(0, 0, 0), b.sensor_positions(0, 0, 0)):
+        assert (xb - xa, yb - ya) == pytest.approx((0.0, 0.002))
 
 
 def test_readings_are_10_bit_and_noisy(corners):
     _, floor = corners
-    ir = IRArray(IRArrayParams(), floor, np.random.default_rng(1))
+    ir = IRArray(IRArrayParams(), nominal_truth(), floor, np.random.default_rng(1))
     samples = np.array([ir.read(0.0, 0.2, math.pi / 2) for _ in range(400)])
     assert samples.min() >= 0 and samples.max() <= 1023
     std = samples.std(axis=0)
@@ -58,11 +69,14 @@ def test_readings_are_10_bit_and_noisy(corners):
 def test_sensors_differ_so_the_controller_must_calibrate(corners):
     _, floor = corners
     quiet = replace(IRArrayParams(), noise_counts=0.0)
-    ir = IRArray(quiet, floor, np.random.default_rng(2))
+    ir = IRArray(quiet, nominal_truth(), floor, np.random.default_rng(2))
     floor_readings = ir.read(0.3, 0.2, math.pi / 2)  # bare floor under every sensor
     assert len(set(floor_readings)) > 4
     uniform = IRArray(
-        replace(quiet, gain_spread=0.0, offset_spread_counts=0.0), floor, np.random.default_rng(2)
+        replace(quiet, gain_spread=0.0, offset_spread_counts=0.0),
+        nominal_truth(),
+        floor,
+        np.random.default_rng(2),
     )
     assert len(set(uniform.read(0.3, 0.2, math.pi / 2))) == 1
 
@@ -70,7 +84,7 @@ def test_sensors_differ_so_the_controller_must_calibrate(corners):
 def test_inlined_read_matches_the_bilinear_reference(corners):
     _, floor = corners
     quiet = replace(IRArrayParams(), noise_counts=0.0)
-    ir = IRArray(quiet, floor, np.random.default_rng(4))
+    ir = IRArray(quiet, nominal_truth(), floor, np.random.default_rng(4))
     for x, y, h in ((0.004, 0.21, 1.4), (0.3, 0.395, 0.1), (-0.2, 0.7, 2.9)):
         raw = ir.read(x, y, h)
         for i, (px, py) in enumerate(ir.sensor_positions(x, y, h)):

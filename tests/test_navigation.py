@@ -17,11 +17,13 @@ from linefollow_sim.controller.preference import PreferenceNavigator, reduce_dir
 from linefollow_sim.controller.vocab import OUTSIDE_CLASS
 
 L, S, R, B = "left", "straight", "right", "back"
+BACK_WAY = B
 
 
 def _at(i: int, heading: float = math.pi / 2) -> Arrival:
-    """A distinct place for every event (so the loop guard stays quiet)."""
-    return arrival(float(i), 0.0, heading, float(i))
+    """A distinct place for every event (so the loop guard stays quiet): segments of
+    growing length never bring the robot back to a point it passed."""
+    return arrival(float(i), 0.0, heading, float(i), 0.5 + 0.37 * i)
 
 
 def _drive(nav, sequence):
@@ -95,21 +97,44 @@ def test_back_below_the_start_is_outside_the_class():
     assert nav.failure == OUTSIDE_CLASS
 
 
+def _seg(length_m: float) -> Arrival:
+    return arrival(0.0, 0.0, 0.0, 0.0, length_m)
+
+
 def test_loop_guard_trips_on_same_point_same_heading():
+    """Round a 0.5 m square loop: the start corner comes again in the same heading."""
     guard = LoopGuard(tolerance_m=0.05)
-    north, east = math.pi / 2, 0.0
-    assert not guard.repeated(arrival(0.0, 0.5, north, 0.5))
-    assert not guard.repeated(arrival(0.0, 0.5, east, 1.0))  # same point, other heading
-    assert not guard.repeated(arrival(0.3, 0.5, north, 1.5))  # other point
-    assert guard.repeated(arrival(0.02, 0.51, north + 0.1, 4.0))
+    guard.arrive(_seg(0.5))  # north to the first corner
+    assert not guard.repeated()
+    for _ in range(3):  # right, three more sides of the square
+        guard.turned(R)
+        guard.arrive(_seg(0.5))
+        assert not guard.repeated()
+    guard.turned(R)
+    guard.arrive(_seg(0.51))  # round again: 1 cm of length error, same heading
+    assert guard.repeated()
     assert heading_axis(0.0) == 1 and heading_axis(math.pi / 2) == 2
     assert heading_axis(-math.pi / 2) == 4 and heading_axis(3.1) == 3
 
 
+def test_loop_guard_tells_headings_apart_and_ignores_the_encoder_heading():
+    guard = LoopGuard(tolerance_m=0.05)
+    guard.arrive(_seg(0.5))
+    assert not guard.repeated()
+    guard.turned(BACK_WAY)  # a dead end beyond: back through the same point, heading south
+    guard.arrive(_seg(0.0))
+    assert not guard.repeated()
+    # The arrival's own (drifting) heading and position play no part.
+    guard.arrive(arrival(9.0, 9.0, 2.0, 99.0, 0.0))
+    assert guard.repeated()
+
+
 def test_preference_stops_on_a_loop():
     nav = PreferenceNavigator("left")
-    nav.choose(frozenset({L, R}), arrival(0.0, 0.5, math.pi / 2, 0.5))
-    nav.choose(frozenset({L, R}), arrival(0.01, 0.5, math.pi / 2, 3.0))
+    nav.choose(frozenset({L, R}), _seg(0.5))  # left: west
+    for _ in range(3):  # corners, each turning left, round a square back to the junction
+        nav.choose(frozenset({L}), _seg(0.5))
+    nav.choose(frozenset({L, R}), _seg(0.5))  # arriving heading north again
     assert nav.failure == OUTSIDE_CLASS
 
 

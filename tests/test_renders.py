@@ -62,13 +62,15 @@ def test_telemetry_has_truth_and_estimate_every_fifth_tick(fig2_run):
     dt = float(rows[2]["t_s"]) - float(rows[1]["t_s"])
     assert dt == pytest.approx(0.010)  # 5 ticks of 2 ms
     assert {r["stage"] for r in rows} == {"explore", "fast"}
-    # The robot's estimate follows the truth to within a few centimetres.
+    # The estimate is in the maze's frame: it follows the truth, to a few centimetres over
+    # the first metre (it drifts later: the firmware knows only the nominal wheels).
+    first = [r for r in rows if float(r["t_s"]) < 3.0]
     worst = max(
         abs(float(r["true_x_m"]) - float(r["est_x_m"]))
         + abs(float(r["true_y_m"]) - float(r["est_y_m"]))
-        for r in rows
+        for r in first
     )
-    assert worst < 0.15
+    assert worst < 0.05
 
 
 def test_png_is_drawn_by_stage_with_the_map(fig2_run):

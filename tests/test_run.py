@@ -58,9 +58,9 @@ def test_same_seed_gives_the_same_report(tmp_path):
 
 def test_a_robot_with_its_array_closer_to_the_axle_still_maps(tmp_path):
     """The junction probe scales with the sensor offset (3 cm here, 4 cm by default)."""
-    from linefollow_sim.robot.params import IRArrayParams, RobotParams
+    from linefollow_sim.robot.params import NominalParams, RobotParams
 
-    robot = RobotParams(ir=IRArrayParams(forward_offset_m=0.03))
+    robot = RobotParams(nominal=NominalParams(sensor_offset_m=0.03))
     maze = load_maze(MAZES / "paper_fig2.toml")
     result = run_builtin(maze, 1, robot)
     assert result.status == "ok", result.reason
@@ -90,9 +90,9 @@ def test_grading_reaches_dead_ends_of_a_robot_with_a_long_sensor_offset():
     """With the array 6 cm ahead the axle stops well short of a dead end: here the mapping
     ends at X2 and the robot stops 4-5 cm before it (found by a batch sweep)."""
     from linefollow_sim.controller.follow import PidParams
-    from linefollow_sim.robot.params import IRArrayParams, RobotParams
+    from linefollow_sim.robot.params import NominalParams, RobotParams
 
-    robot = RobotParams(ir=IRArrayParams(forward_offset_m=0.06))
+    robot = RobotParams(nominal=NominalParams(sensor_offset_m=0.06))
     maze = load_maze(MAZES / "paper_fig1.toml")
     report = report_builtin(maze, 0, robot, pid=PidParams(duty=0.6))
     grading = report["explore"]["junction_grading"]

@@ -12,10 +12,11 @@ from linefollow_sim.toml_params import load_params, replace_path
 
 def test_robot_file_overrides_only_what_it_names(tmp_path):
     path = tmp_path / "robot.toml"
-    path.write_text("[motor]\nspeed_mismatch = 0.05\n[wheel]\ndiameter_m = 0.0325\n")
+    path.write_text("[motor]\nspeed_mismatch = 0.05\n[nominal]\nwheel_diameter_m = 0.0325\n")
     robot = load_robot_params(path)
     assert robot.motor.speed_mismatch == 0.05
-    assert robot.wheel.diameter_m == 0.0325
+    assert robot.nominal.wheel_diameter_m == 0.0325
+    assert robot.nominal_geometry().wheel_diameter_m == 0.0325
     assert robot.chassis == RobotParams().chassis
 
 
@@ -31,11 +32,11 @@ def test_unknown_keys_are_errors_naming_the_file(tmp_path):
 
 def test_types_and_ranges_are_checked(tmp_path):
     path = tmp_path / "robot.toml"
-    path.write_text('[wheel]\ndiameter_m = "big"\n')
+    path.write_text('[wheel]\ngrip_mu = "big"\n')
     with pytest.raises(ParamsError, match="expected a number"):
         load_robot_params(path)
     path.write_text("[chassis]\nmass_kg = -0.1\n")
-    with pytest.raises(ParamsError, match="mass_kg must be > 0"):
+    with pytest.raises(ParamsError, match=r"mass_kg: must be >= 0.01 and <= 20, got -0.1"):
         load_robot_params(path)
     path.write_text("[ir]\ncount = 8.5\n")
     with pytest.raises(ParamsError, match="expected an integer"):
@@ -64,3 +65,10 @@ def test_replace_path_sets_a_nested_field():
     assert robot.motor.speed_mismatch == 0.04
     with pytest.raises(ParamsError, match="unknown parameter"):
         replace_path(RobotParams(), "motor.warp", 1.0)
+
+
+def test_a_key_that_moved_to_the_nominal_table_says_where(tmp_path):
+    path = tmp_path / "robot.toml"
+    path.write_text("[wheel]\ndiameter_m = 0.0325\n")
+    with pytest.raises(ParamsError, match=r"\[wheel\] diameter_m has moved: set nominal"):
+        load_robot_params(path)

@@ -12,7 +12,7 @@ from linefollow_sim.floor import rasterise
 from linefollow_sim.maze import load_maze
 from linefollow_sim.robot.params import ChassisParams, MotorParams, RobotParams, WheelParams
 from linefollow_sim.robot.world import World
-from tests.conftest import MAZES
+from tests.conftest import MAZES, exact_robot
 
 
 @pytest.fixture(scope="module")
@@ -47,13 +47,13 @@ def _fit_circle(points: np.ndarray) -> float:
 
 @pytest.mark.parametrize("mismatch", [0.02, 0.05])
 def test_motor_mismatch_drives_the_circle_of_equation_3(floor, mismatch):
-    params = RobotParams(motor=MotorParams(speed_mismatch=mismatch))
+    params = exact_robot(motor=MotorParams(speed_mismatch=mismatch))
     world = _world(floor, params)
     poses = np.array(_free_run(world, 0.5, 6.0))[100:]  # after the start transient
     radius = _fit_circle(poses[:, :2])
     # Eq. (3): speed ratio = R''/R' = 1 + B/R'; the axle midpoint runs at R' + B/2.
     ratio = world.right.omega_radps / world.left.omega_radps
-    b = params.chassis.wheel_base_m
+    b = params.nominal.wheel_base_m
     r_left = b / (ratio - 1)
     assert ratio == pytest.approx(1 + mismatch, rel=0.01)
     assert radius == pytest.approx(r_left + b / 2, rel=0.03)
@@ -62,7 +62,7 @@ def test_motor_mismatch_drives_the_circle_of_equation_3(floor, mismatch):
 
 
 def test_equal_motors_drive_straight(floor):
-    world = _world(floor, RobotParams(motor=MotorParams(speed_mismatch=0.0)))
+    world = _world(floor, exact_robot(motor=MotorParams(speed_mismatch=0.0)))
     poses = _free_run(world, 0.5, 2.0)
     x, y, heading = poses[-1]
     assert abs(x) < 1e-6 and y > 1.0
@@ -70,11 +70,13 @@ def test_equal_motors_drive_straight(floor):
 
 
 def test_speed_follows_the_motor_line(floor):
-    params = RobotParams(motor=MotorParams(speed_mismatch=0.0))
+    params = exact_robot(motor=MotorParams(speed_mismatch=0.0))
     world = _world(floor, params)
     _free_run(world, 0.6, 1.5)
     _, _, _, vx, vy, _ = world.state()
-    no_load = params.motor.no_load_speed_rpm * 2 * math.pi / 60 * params.wheel.diameter_m / 2
+    no_load = (
+        params.motor.no_load_speed_rpm * 2 * math.pi / 60 * params.nominal.wheel_diameter_m / 2
+    )
     speed = math.hypot(vx, vy)
     # Under the small caster drag the robot runs just below the no-load speed at this duty.
     assert 0.95 * 0.6 * no_load < speed < 0.6 * no_load
@@ -82,11 +84,11 @@ def test_speed_follows_the_motor_line(floor):
 
 def test_wheel_spin_becomes_encoder_error(floor):
     """With little grip the wheels spin on the start: the encoders overcount the travel."""
-    slippery = RobotParams(
+    slippery = exact_robot(
         wheel=WheelParams(grip_mu=0.1),
         motor=MotorParams(speed_mismatch=0.0),
     )
-    grippy = RobotParams(motor=MotorParams(speed_mismatch=0.0))
+    grippy = exact_robot(motor=MotorParams(speed_mismatch=0.0))
     m_per_count = math.pi * 0.032 / 358.32
     errors = {}
     for name, params in (("slippery", slippery), ("grippy", grippy)):

@@ -116,7 +116,7 @@ def write_outputs(result: RunResult, report: dict[str, Any], args: argparse.Name
     maze = result.spec.maze
     write_json(out / "report.json", report)
     if not args.no_png:
-        from linefollow_sim.render.png import render_run_png  # noqa: PLC0415 - only when drawing
+        from linefollow_sim.render.png import render_run_png  # only when drawing
 
         title = (
             f"{maze.name}  seed {result.spec.seed}  {report['follower'] or ''}  "
@@ -125,7 +125,7 @@ def write_outputs(result: RunResult, report: dict[str, Any], args: argparse.Name
         )
         render_run_png(out / "run.png", maze, result.floor, result.log, title, report)
     if args.plots:
-        from linefollow_sim.render.plots import segment_errors_png  # noqa: PLC0415
+        from linefollow_sim.render.plots import segment_errors_png
 
         segment_errors_png(
             out / "segments.png",
@@ -133,18 +133,17 @@ def write_outputs(result: RunResult, report: dict[str, Any], args: argparse.Name
             f"{maze.name}: length error per segment, by estimator",
         )
     if args.telemetry:
-        from linefollow_sim.render.telemetry import write_telemetry_csv  # noqa: PLC0415
+        from linefollow_sim.render.telemetry import write_telemetry_csv
 
         write_telemetry_csv(out / "telemetry.csv", maze, result.log)
     if args.video:
-        from linefollow_sim.render.video import render_run_video  # noqa: PLC0415
+        from linefollow_sim.render.video import render_run_video
 
         render_run_video(
             out / "run.mp4",
             maze,
             result.floor,
             result.log,
-            result.spec.robot,
             report,
             speed=args.video_speed,
         )

@@ -28,7 +28,7 @@ from linefollow_sim.robot.params import RobotParams, load_robot_params
 
 
 def _robot_and_mission(args: argparse.Namespace) -> tuple[RobotParams, MissionParams]:
-    from linefollow_sim.cli.common import builtin_settings  # noqa: PLC0415
+    from linefollow_sim.cli.common import builtin_settings
 
     robot = load_robot_params(args.robot) if args.robot else RobotParams()
     options = RunOptions(
@@ -102,7 +102,7 @@ def cmd_distance_table(args: argparse.Namespace) -> int:
         write_json(args.json, result)
         print(f"table written to {args.json}")
     if args.png:
-        from linefollow_sim.render.plots import distance_table_png  # noqa: PLC0415
+        from linefollow_sim.render.plots import distance_table_png
 
         distance_table_png(args.png, result, ("raw", "eq2", "eq8", "odometry"))
         print(f"chart written to {args.png}")

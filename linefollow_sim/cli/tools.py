@@ -83,7 +83,7 @@ def add_batch(sub: argparse._SubParsersAction) -> None:
 
 
 def cmd_batch(args: argparse.Namespace) -> int:
-    from linefollow_sim import batch  # noqa: PLC0415
+    from linefollow_sim import batch
 
     base = RunOptions(
         maze=Path("."),

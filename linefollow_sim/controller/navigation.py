@@ -22,7 +22,7 @@ The navigator contract (:class:`Navigator`, written out; no base class needed):
 
 from collections import namedtuple
 
-from linefollow_sim.controller.directions import heading_axis
+from linefollow_sim.controller.directions import NORTH, UNIT, absolute
 from linefollow_sim.controller.vocab import (
     BACK,
     LEFT,
@@ -87,20 +87,38 @@ class LoopGuard:
 
     In a maze without loops every branch of a junction is returned from once, so a
     (point, arrival heading) pair never repeats; in a loop the preference and hand rules
-    may circle for ever. Points are told apart by dead reckoning within ``tolerance_m``.
+    may circle for ever. Points are told apart within ``tolerance_m``, by the paper's own
+    bookkeeping (Section III): each segment's length along the absolute direction, which
+    the turns taken update. The encoders' heading, which drifts with every turn on a robot
+    whose wheel base is not exactly the nominal one, never enters.
+
+    Call :meth:`arrive` at every point, :meth:`repeated` at junctions and :meth:`turned`
+    with every way taken.
     """
 
     def __init__(self, tolerance_m: float = 0.08) -> None:
         self.tolerance_m = tolerance_m
+        self.direction = NORTH  # the robot starts heading north
+        self.x_m = 0.0
+        self.y_m = 0.0
         self._seen: list = []
 
-    def repeated(self, at: Arrival) -> bool:
-        axis = heading_axis(at.heading_rad)
+    def arrive(self, at: Arrival) -> None:
+        ux, uy = UNIT[self.direction]
+        self.x_m += at.segment_m * ux
+        self.y_m += at.segment_m * uy
+
+    def turned(self, way: str) -> None:
+        self.direction = absolute(self.direction, way)
+
+    def repeated(self) -> bool:
+        """This point was reached before, in this heading (and remember it)."""
+        x0, y0, d0 = self.x_m, self.y_m, self.direction
         tol2 = self.tolerance_m**2
-        for x, y, a in self._seen:
-            if a == axis and (x - at.x_m) ** 2 + (y - at.y_m) ** 2 < tol2:
+        for x, y, d in self._seen:
+            if d == d0 and (x - x0) ** 2 + (y - y0) ** 2 < tol2:
                 return True
-        self._seen.append((at.x_m, at.y_m, axis))
+        self._seen.append((x0, y0, d0))
         return False
 
 
@@ -143,9 +161,13 @@ class HandRuleNavigator(Navigator):
             return STOP_HERE
         if self._replay is not None:
             return self._replay_choice(ways)
+        guard = self._guard
+        guard.arrive(at)
         if len(ways) == 1:  # a corner: no choice, nothing to remember
-            return single_way(ways)
-        if self._guard.repeated(at):
+            way = single_way(ways)
+            guard.turned(way)
+            return way
+        if guard.repeated():
             self.failure = OUTSIDE_CLASS
             self.failure_reason = "the same point was reached again in the same heading (a loop)"
         choice = BACK
@@ -153,6 +175,7 @@ class HandRuleNavigator(Navigator):
             if w in ways:
                 choice = w
                 break
+        guard.turned(choice)
         self._push(choice)
         return choice
 

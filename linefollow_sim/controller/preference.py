@@ -77,15 +77,20 @@ class PreferenceNavigator(Navigator):
             return STOP_HERE
         if self._fast_counter is not None:
             return self._fast_choice(ways)
+        guard = self._guard
+        guard.arrive(at)
         if not ways:  # dead end: turn round, back down one level
+            guard.turned(BACK)
             self.counter -= 1
             self.log.append((self.counter, BACK))
             if self.counter < 0:
                 return self._fail("turned round below the first junction: back at the start")
             return BACK
         if len(ways) == 1:  # a corner
-            return single_way(ways)
-        if self._guard.repeated(at):
+            way = single_way(ways)
+            guard.turned(way)
+            return way
+        if guard.repeated():
             return self._fail("the same point was reached again in the same heading (a loop)")
         self.counter += 1
         while len(self.array) < self.counter:
@@ -95,6 +100,7 @@ class PreferenceNavigator(Navigator):
             if w in ways:
                 choice = w
                 break
+        guard.turned(choice)
         level = self.counter - 1
         self.array[level] += NUMBER[choice]
         if reduce_direction(self.array[level]) == 4:

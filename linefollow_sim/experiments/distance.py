@@ -235,7 +235,7 @@ def calibrate(
         measured,
         speed_ratio=free_run_speed_ratio(robot, CALIBRATION_SEED_BASE),
         h_m=mission.bangbang.h_m,
-        wheel_base_m=robot.chassis.wheel_base_m,
+        wheel_base_m=robot.nominal.wheel_base_m,  # the firmware author's figure, not the truth
         default_lag_m=uncalibrated.distance.tape_end_lag_m,
     )
 

@@ -17,7 +17,6 @@ import numpy as np
 
 from linefollow_sim.maze.model import Maze
 from linefollow_sim.render.png import Canvas, draw_maze_marks, stage_bgr
-from linefollow_sim.robot.params import RobotParams
 from linefollow_sim.sim.runlog import RunLog
 
 FONT = cv2.FONT_HERSHEY_SIMPLEX
@@ -57,13 +56,12 @@ def render_run_video(
     maze: Maze,
     floor,
     log: RunLog,
-    robot: RobotParams,
     report: dict,
     speed: float = 4.0,
     fps: int = 20,
 ) -> int:
     """Write the film; return the number of frames."""
-    import imageio_ffmpeg  # noqa: PLC0415 - only when a video is asked for
+    import imageio_ffmpeg  # only when a video is asked for
 
     canvas = Canvas(floor, MAX_SIDE_PX)
     h, w = canvas.image.shape[:2]
@@ -80,10 +78,15 @@ def render_run_video(
         return col, row + hud  # below the heads-up band
 
     pos, first, edges = _map_timeline(report)
-    ir = robot.ir
-    lateral = ir.lateral_offsets_m()
-    half_b = robot.chassis.wheel_base_m / 2
-    wheel_r = robot.wheel.diameter_m / 2
+    body = report["robot_truth"]  # the simulated robot as it truly is
+    count = log.sensor_count
+    lateral = [
+        body["sensor_lateral_m"] + ((count - 1) / 2 - i) * body["sensor_pitch_m"]
+        for i in range(count)
+    ]
+    forward = body["sensor_offset_m"]
+    half_b = body["wheel_base_m"] / 2
+    wheel_r = (body["left_wheel_diameter_m"] + body["right_wheel_diameter_m"]) / 4
     n = len(log)
     t_end = float(log.t_s[-1]) if n else 0.0
     frames = max(1, int(t_end / speed * fps) + 1)
@@ -159,8 +162,8 @@ def render_run_video(
                 )
             raw = log.ir_raw[i]
             for k, lat in enumerate(lateral):
-                sx = x + ir.forward_offset_m * c - lat * s
-                sy = y + ir.forward_offset_m * s + lat * c
+                sx = x + forward * c - lat * s
+                sy = y + forward * s + lat * c
                 lit = min(1.0, max(0.0, (int(raw[k]) - 150) / 700))  # dark reads high
                 cv2.circle(frame, to_px(sx, sy), 3, (40, 40, int(80 + 175 * lit)), -1, cv2.LINE_AA)
         stage = log.stages[int(log.stage[i])] if n else "explore"

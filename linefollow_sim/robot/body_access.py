@@ -20,16 +20,6 @@ class BodyAccess(Protocol):
         """(x_m, y_m, angle_rad, vx_mps, vy_mps, omega_radps) in the world frame."""
         ...
 
-    def velocity(self) -> tuple[float, float, float, float]:
-        """(angle_rad, vx_mps, vy_mps, omega_radps)."""
-        ...
-
-    def apply(self, fx_n: float, fy_n: float, torque_nm: float) -> None:
-        """Set this step's world-frame force at the centre of mass and the torque."""
-        ...
-
-    def step(self, dt_s: float) -> None: ...
-
     def kernels(self) -> tuple:
         """(body, space, get_velocity, get_angle, get_omega, set_force, set_torque, step):
         functions of (body) / (body, value) / (space, dt) for the innermost loop, which
@@ -48,18 +38,6 @@ class PublicBodyAccess:
         b = self._body
         p, v = b.position, b.velocity
         return p.x, p.y, b.angle, v.x, v.y, b.angular_velocity
-
-    def velocity(self) -> tuple[float, float, float, float]:
-        b = self._body
-        v = b.velocity
-        return b.angle, v.x, v.y, b.angular_velocity
-
-    def apply(self, fx_n: float, fy_n: float, torque_nm: float) -> None:
-        self._body.force = (fx_n, fy_n)
-        self._body.torque = torque_nm
-
-    def step(self, dt_s: float) -> None:
-        self._space.step(dt_s)
 
     def kernels(self) -> tuple:
         def set_force(b: pymunk.Body, f: tuple[float, float]) -> None:
@@ -84,7 +62,7 @@ class ChipmunkBodyAccess:
     """Body access through Chipmunk's C functions (what pymunk's properties call)."""
 
     def __init__(self, space: pymunk.Space, body: pymunk.Body) -> None:
-        from pymunk._chipmunk import lib  # noqa: PLC0415 - internal, see module docstring
+        from pymunk._chipmunk import lib  # internal, see module docstring
 
         self._lib = lib
         self._space_ptr = space._space
@@ -104,18 +82,6 @@ class ChipmunkBodyAccess:
         p = self._get_pos(b)
         v = self._get_vel(b)
         return p.x, p.y, self._get_angle(b), v.x, v.y, self._get_omega(b)
-
-    def velocity(self) -> tuple[float, float, float, float]:
-        b = self._body_ptr
-        v = self._get_vel(b)
-        return self._get_angle(b), v.x, v.y, self._get_omega(b)
-
-    def apply(self, fx_n: float, fy_n: float, torque_nm: float) -> None:
-        self._set_force(self._body_ptr, (fx_n, fy_n))
-        self._set_torque(self._body_ptr, torque_nm)
-
-    def step(self, dt_s: float) -> None:
-        self._step(self._space_ptr, dt_s)
 
     def kernels(self) -> tuple:
         return (

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from linefollow_sim.floor import Floor
-from linefollow_sim.robot.params import IRArrayParams
+from linefollow_sim.robot.params import IRArrayParams, RobotTruth
 
 _NOISE_BLOCK = 4096  # readings' worth of noise drawn from the run's generator at once
 
@@ -21,7 +21,9 @@ _NOISE_BLOCK = 4096  # readings' worth of noise drawn from the run's generator a
 class IRArray:
     """Reads the floor under each sensor of the array. Sensor 0 is the leftmost."""
 
-    def __init__(self, params: IRArrayParams, floor: Floor, rng: np.random.Generator) -> None:
+    def __init__(
+        self, params: IRArrayParams, truth: RobotTruth, floor: Floor, rng: np.random.Generator
+    ) -> None:
         self.params = params
         # float32: half the memory of a large floor; a memoryview still yields Python floats.
         blurred = np.ascontiguousarray(floor.blurred(params.footprint_sigma_m), dtype=np.float32)
@@ -32,8 +34,8 @@ class IRArray:
         self._y1 = floor.y1_m
         self._inv_res = 1.0 / floor.resolution_m
         self._floor_reflectance = floor.floor_reflectance
-        self._forward = params.forward_offset_m
-        self._lateral = params.lateral_offsets_m()
+        self._forward = truth.sensor_offset_m
+        self._lateral = truth.lateral_offsets_m(params.count)
         n = params.count
         gains = 1.0 + params.gain_spread * rng.standard_normal(n)
         offsets = params.offset_counts + params.offset_spread_counts * rng.standard_normal(n)

@@ -7,8 +7,17 @@ reflectance array:
 - wheels: 32 mm diameter, silicone tyres; wheel base about 85 mm;
 - encoders: 12 counts per motor revolution x 29.86:1 gearbox = 358.32 counts per wheel turn;
 - IR array: Pololu QTR-8A, 8 sensors at 9.525 mm (0.375 in) pitch, 10-bit ADC.
+
+The robot's geometry comes in three tables. ``[nominal]``: the datasheet figures, the only
+ones the firmware is told. ``[tolerance]``: how far a real robot is from them (UMBmark's
+E_d and E_b: wheel diameters that differ, an effective wheel base that is not the nominal
+one; the sensor array's placement); each run draws its robot's true figures from its
+seed. ``[actual]``: the true figures of one particular robot, when you know them; any
+given here replace the draw.
+
 Every value can be set from a robot TOML file (tables named as the fields below); unknown
-keys are errors. Units are SI and named in the field names.
+keys are errors, every number is checked. Units are SI (m, kg, s, rad) and named in the
+field names; the ``params`` command prints every key with its unit, default and source.
 """
 
 from __future__ import annotations
@@ -16,64 +25,154 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
 
 from linefollow_sim.controller.contract import RobotGeometry
-from linefollow_sim.toml_params import load_params
+from linefollow_sim.toml_params import check_fields, load_params
 
 GRAVITY_MPS2 = 9.81
 
 
-def _positive(obj: object, *names: str) -> None:
-    for n in names:
-        if not getattr(obj, n) > 0:
-            raise ValueError(f"{n} must be > 0, got {getattr(obj, n)!r}")
+def _p(
+    default: Any,
+    unit: str,
+    doc: str,
+    lo: float | None = None,
+    hi: float | None = None,
+    source: str = "",
+) -> Any:
+    """A parameter field: default, unit, meaning, allowed range, where the default is from."""
+    meta = {"unit": unit, "doc": doc, "lo": lo, "hi": hi, "source": source}
+    return field(default=default, metadata=meta)
 
 
-@dataclass(frozen=True, slots=True)
-class ChassisParams:
-    """Rigid body of the robot. The origin is the axle midpoint, taken as the centre of mass."""
+class _Checked:
+    """Every field checked (finite, in range) when the object is built."""
 
-    mass_kg: float = 0.12  # 3pi+ 2040 with four AAA NiMH cells, about 110-125 g
-    moment_kgm2: float = 1.4e-4  # 97 mm disc: 0.5 * m * r^2
-    wheel_base_m: float = 0.085  # wheel contact centre to centre
-    wheel_load_fraction: float = 0.85  # share of the weight on the two wheels (rest on casters)
-    caster_offset_m: float = 0.035  # front and rear ball casters, ahead of / behind the axle
-    caster_drag_n_per_mps: float = 0.03  # viscous drag of each caster, per m/s of its speed
+    __slots__ = ()
 
     def __post_init__(self) -> None:
-        _positive(self, "mass_kg", "moment_kgm2", "wheel_base_m", "wheel_load_fraction")
-        if not 0 < self.wheel_load_fraction <= 1:
-            raise ValueError("wheel_load_fraction must be in (0, 1]")
+        check_fields(self)
+        self.validate()
+
+    def validate(self) -> None:
+        """Rules between fields (override); raise ValueError."""
 
 
 @dataclass(frozen=True, slots=True)
-class WheelParams:
-    """Driven wheels and their grip on the floor (finite: they slip and skid)."""
+class NominalParams(_Checked):
+    """The datasheet figures: what the firmware author knows, and all the firmware is told."""
 
-    diameter_m: float = 0.032  # Pololu 32x7 mm wheels on the 3pi+
-    grip_mu: float = 0.8  # friction coefficient, silicone tyre on melamine board
+    wheel_diameter_m: float = _p(
+        0.032, "m", "wheel diameter", 0.005, 0.5, "Pololu 32x7 mm wheel (item 3690)"
+    )
+    wheel_base_m: float = _p(
+        0.085, "m", "wheel contact centre to centre", 0.01, 1.0, "3pi+ 2040: about 85 mm"
+    )
+    sensor_pitch_m: float = _p(0.009525, "m", "line sensor spacing", 0.001, 0.1, "QTR-8A: 0.375 in")
+    sensor_offset_m: float = _p(
+        0.040, "m", "sensor array ahead of the axle", 0.005, 0.5, "3pi+ line sensors, ~4 cm"
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class ToleranceParams(_Checked):
+    """Manufacturing spread: each run's robot draws its true figures from these (normal).
+
+    Relative spreads are fractions of the nominal figure. Defaults are a careful build:
+    moulded wheels with silicone tyres (a tyre's diameter varies by a few tenths of a
+    millimetre), 7 mm wide tyres whose effective contact point is not their centre, a
+    sensor board screwed on by hand.
+    """
+
+    wheel_diameter_sd: float = _p(
+        0.0025, "", "each wheel's diameter, relative (UMBmark's E_d)", 0.0, 0.2,
+        "32 mm moulded wheel, +-0.1 mm class",
+    )  # fmt: skip
+    wheel_diameter_common_sd: float = _p(
+        0.003, "", "both wheels' diameter together, relative (tyre batch, load)", 0.0, 0.2
+    )
+    wheel_base_sd_m: float = _p(
+        0.001, "m", "effective wheel base (UMBmark's E_b)", 0.0, 0.05, "7 mm wide tyre"
+    )
+    sensor_pitch_sd: float = _p(0.002, "", "sensor spacing, relative", 0.0, 0.2, "PCB")
+    sensor_offset_sd_m: float = _p(
+        0.0005, "m", "array's distance ahead of the axle", 0.0, 0.05, "mounting"
+    )
+    sensor_lateral_sd_m: float = _p(
+        0.0003, "m", "array's centre off the robot's centre line", 0.0, 0.05, "mounting"
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class ActualParams(_Checked):
+    """The true figures of one particular robot; any left out are drawn (see tolerance)."""
+
+    left_wheel_diameter_m: float | None = _p(None, "m", "left wheel", 0.005, 0.5)
+    right_wheel_diameter_m: float | None = _p(None, "m", "right wheel", 0.005, 0.5)
+    wheel_base_m: float | None = _p(None, "m", "effective wheel base", 0.01, 1.0)
+    sensor_pitch_m: float | None = _p(None, "m", "sensor spacing", 0.001, 0.1)
+    sensor_offset_m: float | None = _p(None, "m", "array ahead of the axle", 0.005, 0.5)
+    sensor_lateral_m: float | None = _p(
+        None, "m", "array's centre left of the centre line", -0.05, 0.05
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class ChassisParams(_Checked):
+    """Rigid body of the robot. The origin is the axle midpoint, taken as the centre of mass."""
+
+    mass_kg: float = _p(0.12, "kg", "mass", 0.01, 20.0, "3pi+ 2040 with 4 AAA NiMH: 110-125 g")
+    moment_kgm2: float = _p(
+        1.4e-4, "kg m^2", "moment of inertia about the axle midpoint", 1e-7, 10.0,
+        "97 mm disc: 0.5 m r^2",
+    )  # fmt: skip
+    wheel_load_fraction: float = _p(
+        0.85, "", "share of the weight on the two wheels (rest on casters)", 0.05, 1.0
+    )
+    caster_offset_m: float = _p(
+        0.035, "m", "front and rear ball casters, ahead of / behind the axle", 0.0, 0.5
+    )
+    caster_drag_n_per_mps: float = _p(
+        0.03, "N/(m/s)", "viscous drag of each caster per m/s of its speed", 0.0, 10.0
+    )
+
+    def validate(self) -> None:
+        # A light, flat body spins up faster than one 1 ms step can follow.
+        if self.moment_kgm2 < self.mass_kg * 1e-5:
+            raise ValueError(
+                f"moment_kgm2 {self.moment_kgm2:g} is too small for mass {self.mass_kg:g} kg "
+                "(below mass x (3 mm)^2): the 1 ms physics step cannot follow it"
+            )
+
+
+@dataclass(frozen=True, slots=True)
+class WheelParams(_Checked):
+    """Driven wheels and their grip on the floor (finite: they slip and skid). The wheels'
+    diameters are in ``[nominal]`` (and ``[tolerance]``, ``[actual]``)."""
+
+    grip_mu: float = _p(
+        0.8, "", "tyre friction coefficient", 0.05, 3.0, "silicone tyre on melamine board"
+    )
     # Tyre force per m/s of slip velocity at the contact (longitudinal creep and lateral
     # scrub), below the friction limit grip_mu * load. 20 N/(m/s) at 0.5 N load is a slip
     # stiffness of about 20 per unit slip at 0.5 m/s, the usual order for small rubber tyres.
-    longitudinal_stiffness_n_per_mps: float = 20.0
-    lateral_stiffness_n_per_mps: float = 30.0
-    # Wheel plus gearbox and rotor inertia reflected to the wheel shaft (rotor ~7e-9 kg*m^2
-    # times 29.86^2, plus the wheel).
-    inertia_kgm2: float = 6.0e-6
-
-    def __post_init__(self) -> None:
-        _positive(
-            self,
-            "diameter_m",
-            "grip_mu",
-            "longitudinal_stiffness_n_per_mps",
-            "lateral_stiffness_n_per_mps",
-            "inertia_kgm2",
-        )
+    longitudinal_stiffness_n_per_mps: float = _p(
+        20.0, "N/(m/s)", "tyre force per m/s of longitudinal slip", 0.1, 1e4
+    )
+    lateral_stiffness_n_per_mps: float = _p(
+        30.0, "N/(m/s)", "tyre force per m/s of sideways slip", 0.1, 1e4
+    )
+    inertia_kgm2: float = _p(
+        6.0e-6, "kg m^2", "wheel + gearbox + rotor inertia at the wheel shaft", 1e-8, 1e-2,
+        "rotor ~7e-9 kg m^2 x 29.86^2, plus the wheel",
+    )  # fmt: skip
 
 
 @dataclass(frozen=True, slots=True)
-class MotorParams:
+class MotorParams(_Checked):
     """Brushed DC gearmotors with H-bridge PWM: torque = stall * (duty - w / w_no_load).
 
     Duty 0 shorts the motor (brake), as the DRV8838 drivers on the 3pi+ do with EN low.
@@ -82,14 +181,17 @@ class MotorParams:
     gearmotors differ by several percent.
     """
 
-    no_load_speed_rpm: float = 720.0  # at the wheel, full duty
-    stall_torque_nm: float = 0.0324  # 0.33 kg*cm
-    speed_mismatch: float = 0.03
-
-    def __post_init__(self) -> None:
-        _positive(self, "no_load_speed_rpm", "stall_torque_nm")
-        if not -0.5 < self.speed_mismatch < 0.5:
-            raise ValueError("speed_mismatch must be within (-0.5, 0.5)")
+    no_load_speed_rpm: float = _p(
+        720.0, "rpm", "no-load speed at the wheel, full duty", 1.0, 1e5,
+        "30:1 Micro Metal Gearmotor MP 6V",
+    )  # fmt: skip
+    stall_torque_nm: float = _p(
+        0.0324, "N m", "stall torque at the wheel", 1e-4, 100.0, "0.33 kg cm (MP 6V, 30:1)"
+    )
+    speed_mismatch: float = _p(
+        0.03, "", "right motor's no-load speed over the left's, minus 1", -0.49, 0.49,
+        "N20 gearmotors differ by several %",
+    )  # fmt: skip
 
     def no_load_speeds_radps(self) -> tuple[float, float]:
         """(left, right) no-load wheel speeds in rad/s; right / left = 1 + speed_mismatch."""
@@ -99,14 +201,13 @@ class MotorParams:
 
 
 @dataclass(frozen=True, slots=True)
-class EncoderParams:
+class EncoderParams(_Checked):
     """Quadrature encoders on the motor shafts, counted on both edges of one channel."""
 
-    counts_per_motor_rev: float = 12.0
-    gear_ratio: float = 29.86
-
-    def __post_init__(self) -> None:
-        _positive(self, "counts_per_motor_rev", "gear_ratio")
+    counts_per_motor_rev: float = _p(
+        12.0, "counts", "counts per motor revolution", 1.0, 1e5, "3pi+ magnetic encoders"
+    )
+    gear_ratio: float = _p(29.86, "", "gearbox ratio", 1.0, 1e4, "30:1 gearmotor: 29.86:1")
 
     @property
     def counts_per_wheel_rev(self) -> float:
@@ -114,64 +215,118 @@ class EncoderParams:
 
 
 @dataclass(frozen=True, slots=True)
-class IRArrayParams:
+class IRArrayParams(_Checked):
     """A row of reflectance sensors across the robot, ahead of the axle.
 
     Sensor 0 is the leftmost. Raw reading of sensor i over reflectance r:
     ``offset_i + gain_i * span_counts * (1 - r) + noise``, clipped to the ADC range: dark
     reads high, as the QTR sensors do. gain_i and offset_i are drawn once per run from the
-    spreads (part-to-part variation), so the controller must calibrate.
+    spreads (part-to-part variation), so the firmware must calibrate. The spacing and
+    placement are in ``[nominal]`` (and ``[tolerance]``, ``[actual]``).
     """
 
-    count: int = 8
-    pitch_m: float = 0.009525
-    forward_offset_m: float = 0.040  # array ahead of the axle
-    footprint_sigma_m: float = 0.002  # Gaussian optical footprint at 3 mm height
-    adc_bits: int = 10
-    span_counts: float = 850.0
-    offset_counts: float = 60.0
-    noise_counts: float = 8.0  # standard deviation per reading
-    gain_spread: float = 0.10  # standard deviation, relative
-    offset_spread_counts: float = 15.0  # standard deviation
-
-    def __post_init__(self) -> None:
-        _positive(self, "count", "pitch_m", "adc_bits", "span_counts")
-        if self.count < 3:
-            raise ValueError("count must be at least 3")
+    count: int = _p(8, "", "sensors in the array", 3, 64, "QTR-8A")
+    footprint_sigma_m: float = _p(
+        0.002, "m", "Gaussian optical footprint (std)", 0.0, 0.02, "QTR at 3 mm height"
+    )
+    adc_bits: int = _p(10, "bits", "ADC resolution", 4, 16, "RP2040 / QTR-8A: 10-bit")
+    span_counts: float = _p(850.0, "counts", "reading difference from white to black", 1.0, 65535.0)
+    offset_counts: float = _p(60.0, "counts", "reading over white", 0.0, 65535.0)
+    noise_counts: float = _p(8.0, "counts", "ADC noise per reading (std)", 0.0, 1000.0)
+    gain_spread: float = _p(0.10, "", "part-to-part gain spread (relative std)", 0.0, 0.5)
+    offset_spread_counts: float = _p(
+        15.0, "counts", "part-to-part offset spread (std)", 0.0, 1000.0
+    )
 
     @property
     def adc_max(self) -> int:
         return (1 << self.adc_bits) - 1
-
-    def lateral_offsets_m(self) -> tuple[float, ...]:
-        """Sensor positions across the robot, left positive, in metres from the centre line."""
-        mid = (self.count - 1) / 2
-        return tuple((mid - i) * self.pitch_m for i in range(self.count))
 
 
 @dataclass(frozen=True, slots=True)
 class RobotParams:
     """Everything physical about the robot. Load from TOML with :func:`load_robot_params`."""
 
+    nominal: NominalParams = field(default_factory=NominalParams)
+    tolerance: ToleranceParams = field(default_factory=ToleranceParams)
+    actual: ActualParams = field(default_factory=ActualParams)
     chassis: ChassisParams = field(default_factory=ChassisParams)
     wheel: WheelParams = field(default_factory=WheelParams)
     motor: MotorParams = field(default_factory=MotorParams)
     encoder: EncoderParams = field(default_factory=EncoderParams)
     ir: IRArrayParams = field(default_factory=IRArrayParams)
 
+    # Keys that lived elsewhere before the nominal / actual split: a clear hint, not just
+    # "unknown key".
+    MOVED: ClassVar[dict[str, str]] = {
+        "wheel.diameter_m": "nominal.wheel_diameter_m (or actual.left/right_wheel_diameter_m)",
+        "chassis.wheel_base_m": "nominal.wheel_base_m (or actual.wheel_base_m)",
+        "ir.pitch_m": "nominal.sensor_pitch_m (or actual.sensor_pitch_m)",
+        "ir.forward_offset_m": "nominal.sensor_offset_m (or actual.sensor_offset_m)",
+    }
+
     def nominal_geometry(self) -> RobotGeometry:
-        """What the firmware is told about this robot."""
+        """What the firmware is told about this robot: datasheet figures only."""
+        n = self.nominal
         return RobotGeometry(
-            wheel_diameter_m=self.wheel.diameter_m,
+            wheel_diameter_m=n.wheel_diameter_m,
             counts_per_wheel_rev=self.encoder.counts_per_wheel_rev,
-            wheel_base_m=self.chassis.wheel_base_m,
+            wheel_base_m=n.wheel_base_m,
             sensor_count=self.ir.count,
-            sensor_pitch_m=self.ir.pitch_m,
-            sensor_offset_m=self.ir.forward_offset_m,
+            sensor_pitch_m=n.sensor_pitch_m,
+            sensor_offset_m=n.sensor_offset_m,
             adc_max=self.ir.adc_max,
         )
 
 
+@dataclass(frozen=True, slots=True)
+class RobotTruth:
+    """One simulated robot's true figures (m): the nominal ones plus its manufacturing
+    errors. Never shown to the firmware; the report records them."""
+
+    left_wheel_diameter_m: float
+    right_wheel_diameter_m: float
+    wheel_base_m: float
+    sensor_pitch_m: float
+    sensor_offset_m: float
+    sensor_lateral_m: float  # the array's centre left of the robot's centre line
+
+    @classmethod
+    def draw(cls, robot: RobotParams, rng: np.random.Generator) -> RobotTruth:
+        """Draw the true figures (always seven normals, in this order, so that fixing one
+        figure in ``[actual]`` does not shift the rest of the run's random stream)."""
+        n, tol, act = robot.nominal, robot.tolerance, robot.actual
+        z = rng.standard_normal(7)
+        common = tol.wheel_diameter_common_sd * float(z[0])
+        drawn = (
+            n.wheel_diameter_m * (1 + common + tol.wheel_diameter_sd * float(z[1])),
+            n.wheel_diameter_m * (1 + common + tol.wheel_diameter_sd * float(z[2])),
+            n.wheel_base_m + tol.wheel_base_sd_m * float(z[3]),
+            n.sensor_pitch_m * (1 + tol.sensor_pitch_sd * float(z[4])),
+            n.sensor_offset_m + tol.sensor_offset_sd_m * float(z[5]),
+            tol.sensor_lateral_sd_m * float(z[6]),
+        )
+        given = (
+            act.left_wheel_diameter_m,
+            act.right_wheel_diameter_m,
+            act.wheel_base_m,
+            act.sensor_pitch_m,
+            act.sensor_offset_m,
+            act.sensor_lateral_m,
+        )
+        values = [g if g is not None else d for g, d in zip(given, drawn)]
+        return cls(*values)
+
+    def lateral_offsets_m(self, count: int) -> tuple[float, ...]:
+        """True sensor positions across the robot, left positive, from the centre line."""
+        mid = (count - 1) / 2
+        return tuple(self.sensor_lateral_m + (mid - i) * self.sensor_pitch_m for i in range(count))
+
+    def as_dict(self) -> dict[str, float]:
+        return {name: getattr(self, name) for name in self.__slots__}  # type: ignore[attr-defined]
+
+
 def load_robot_params(path: str | Path) -> RobotParams:
-    """Read a robot TOML file: tables [chassis], [wheel], [motor], [encoder], [ir]."""
+    """Read a robot TOML file: tables [nominal], [tolerance], [actual], [chassis], [wheel],
+    [motor], [encoder], [ir]."""
     return load_params(RobotParams, Path(path))

@@ -18,7 +18,7 @@ from linefollow_sim.robot.body_access import body_access
 from linefollow_sim.robot.encoders import Encoder
 from linefollow_sim.robot.ir_array import IRArray
 from linefollow_sim.robot.motors import WheelMotor
-from linefollow_sim.robot.params import GRAVITY_MPS2, RobotParams
+from linefollow_sim.robot.params import GRAVITY_MPS2, RobotParams, RobotTruth
 
 
 class World:
@@ -35,6 +35,8 @@ class World:
     ) -> None:
         self.params = params
         self.dt_s = dt_s
+        # This robot's true figures first: the rest of the run's random stream follows.
+        self.robot_truth = truth = RobotTruth.draw(params, rng)
         ch = params.chassis
         self.space = pymunk.Space()
         self.body = pymunk.Body(ch.mass_kg, ch.moment_kgm2)
@@ -48,18 +50,21 @@ class World:
         w_left, w_right = params.motor.no_load_speeds_radps()
         common = dict(
             stall_torque_nm=params.motor.stall_torque_nm,
-            wheel_radius_m=params.wheel.diameter_m / 2,
             inertia_kgm2=params.wheel.inertia_kgm2,
             longitudinal_stiffness_n_per_mps=params.wheel.longitudinal_stiffness_n_per_mps,
             lateral_stiffness_n_per_mps=params.wheel.lateral_stiffness_n_per_mps,
             max_friction_n=params.wheel.grip_mu * load,
             dt_s=dt_s,
         )
-        self.left = WheelMotor(no_load_speed_radps=w_left, **common)
-        self.right = WheelMotor(no_load_speed_radps=w_right, **common)
+        self.left = WheelMotor(
+            no_load_speed_radps=w_left, wheel_radius_m=truth.left_wheel_diameter_m / 2, **common
+        )
+        self.right = WheelMotor(
+            no_load_speed_radps=w_right, wheel_radius_m=truth.right_wheel_diameter_m / 2, **common
+        )
         self._encoder = Encoder(params.encoder.counts_per_wheel_rev)
-        self.ir = IRArray(params.ir, floor, rng)
-        self._half_base = ch.wheel_base_m / 2
+        self.ir = IRArray(params.ir, truth, floor, rng)
+        self._half_base = truth.wheel_base_m / 2
         self._caster_2k = 2 * ch.caster_drag_n_per_mps
         self._caster_yaw = 2 * ch.caster_drag_n_per_mps * ch.caster_offset_m**2
         self.left_duty = 0.0
@@ -129,11 +134,4 @@ class World:
 
     def truth(self) -> dict[str, float]:
         """The simulated robot's true figures (what a report grades the firmware against)."""
-        p = self.params
-        return {
-            "left_wheel_diameter_m": p.wheel.diameter_m,
-            "right_wheel_diameter_m": p.wheel.diameter_m,
-            "wheel_base_m": p.chassis.wheel_base_m,
-            "sensor_pitch_m": p.ir.pitch_m,
-            "sensor_offset_m": p.ir.forward_offset_m,
-        }
+        return self.robot_truth.as_dict()
