@@ -8,6 +8,7 @@ south, as images do. All world <-> pixel transforms live in :class:`Floor`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import cv2
 import numpy as np
@@ -31,7 +32,7 @@ class Floor:
 
     @property
     def shape(self) -> tuple[int, int]:
-        return self.image.shape  # type: ignore[return-value]
+        return self.image.shape
 
     @property
     def extent_m(self) -> tuple[float, float, float, float]:
@@ -44,7 +45,7 @@ class Floor:
             self.y1_m,
         )
 
-    def world_to_pixel(self, x_m: float, y_m: float) -> tuple[float, float]:
+    def world_to_pixel(self, x_m: Any, y_m: Any) -> tuple[Any, Any]:
         """Continuous (col, row) of a world point; pixel centres sit at integer + 0.5."""
         return (x_m - self.x0_m) / self.resolution_m, (self.y1_m - y_m) / self.resolution_m
 

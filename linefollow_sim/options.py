@@ -77,7 +77,7 @@ def build_mission(options: RunOptions) -> MissionParams:
             mission = replace_path(mission, rest, value)
         elif head == "mapping":
             mission = replace_path(mission, key, value)
-    return mission  # type: ignore[no-any-return]
+    return mission
 
 
 def build_spec(options: RunOptions) -> RunSpec:

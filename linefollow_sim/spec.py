@@ -133,7 +133,7 @@ class FirmwareSpec:
 
 def _mission_params(data: dict[str, Any]) -> MissionParams:
     try:
-        return MissionParams.from_dict(data)  # type: ignore[return-value]
+        return MissionParams.from_dict(data)
     except ValueError as exc:
         raise ParamsError(f"firmware params: {exc}") from None
 
@@ -213,7 +213,7 @@ class RunSpec:
                 maze=maze,
                 robot=from_mapping(RobotParams, d["robot"], where, "robot"),
                 firmware=FirmwareSpec.from_dict(d["firmware"]),
-                geometry=geometry,  # type: ignore[arg-type]
+                geometry=geometry,
                 sim=from_mapping(SimParams, d["sim"], where, "sim"),
                 seed=d["seed"],
             )

@@ -14,7 +14,6 @@ in range; every error names the file, the table and the key.
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 import tomllib
 import typing
@@ -71,9 +70,18 @@ def read_toml(path: Path, error: type[Exception] = ParamsError) -> dict[str, Any
         raise error(f"{path}: {exc}") from None
 
 
-@functools.cache
+_FIELDS: dict[type, list[FieldInfo]] = {}
+
+
 def fields_of(cls: type) -> list[FieldInfo]:
-    """The keys of a parameter class, in declaration order."""
+    """The keys of a parameter class, in declaration order (worked out once per class)."""
+    known = _FIELDS.get(cls)
+    if known is None:
+        known = _FIELDS[cls] = _fields_of(cls)
+    return known
+
+
+def _fields_of(cls: type) -> list[FieldInfo]:
     if isinstance(cls, type) and issubclass(cls, Params):
         out = []
         for p in cls.FIELDS:
@@ -97,7 +105,7 @@ def fields_of(cls: type) -> list[FieldInfo]:
     for f in dataclasses.fields(cls):  # type: ignore[arg-type]
         hint = hints[f.name]
         meta = f.metadata
-        default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
+        default = f.default if f.default_factory is dataclasses.MISSING else f.default_factory()
         optional = False
         args = typing.get_args(hint)
         if args and type(None) in args:
@@ -247,7 +255,7 @@ def params_as_dict(obj: Any) -> dict[str, Any]:
 def replace_fields(obj: T, **changes: Any) -> T:
     """A copy of a parameter object of either kind with some fields changed."""
     if isinstance(obj, Params):
-        return obj.replace(**changes)  # type: ignore[return-value]
+        return obj.replace(**changes)
     return dataclasses.replace(obj, **changes)  # type: ignore[type-var]
 
 

@@ -111,3 +111,55 @@ def test_unreachable_scheduler_is_a_clear_error(tmp_path, capsys):
     )
     assert code == 2
     assert "cannot reach the Dask scheduler" in capsys.readouterr().err
+
+
+def test_batch_runs_a_firmware_of_ones_own_over_mazes_and_seeds(tmp_path):
+    import shutil
+
+    from tests.conftest import ROOT
+
+    shutil.copy(ROOT / "examples" / "left_hand_maze.py", tmp_path / "lh.py")
+    out = tmp_path / "b"
+    code = main(
+        [
+            "batch",
+            str(MAZES / "corners.toml"),
+            str(MAZES / "paper_fig1.toml"),
+            "--seeds",
+            "2",
+            "--firmware",
+            f"{tmp_path / 'lh.py'}:LeftHandSolver",
+            "--set",
+            "robot.motor.speed_mismatch=0,0.04",
+            "--no-progress",
+            "--out",
+            str(out),
+        ]
+    )
+    rows = json.loads((out / "summary.json").read_text())["runs"]
+    assert code == 0 and len(rows) == 2 * 2 * 2
+    assert all(r["status"] == "ok" for r in rows)
+
+
+def test_batch_refuses_built_in_keys_with_another_firmware(tmp_path, capsys):
+    import shutil
+
+    from tests.conftest import ROOT
+
+    shutil.copy(ROOT / "examples" / "line_follower.py", tmp_path / "lf.py")
+    code = main(
+        [
+            "batch",
+            str(MAZES / "corners.toml"),
+            "--firmware",
+            f"{tmp_path / 'lf.py'}:LineFollower",
+            "--set",
+            "controller.follower=pid,bangbang",
+            "--no-progress",
+            "--out",
+            str(tmp_path / "b"),
+        ]
+    )
+    rows = json.loads((tmp_path / "b" / "summary.json").read_text())["runs"]
+    assert code == 1
+    assert all("only for the built-in firmware" in r["error"] for r in rows)

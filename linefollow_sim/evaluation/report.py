@@ -164,7 +164,7 @@ def build_report(result: RunResult) -> dict[str, Any]:
         report["truth"] = grade_map(maze, nav, grading)
     cal = mission.distance if mission is not None else DistanceCalibration()
     truths = segment_truth(maze, record.segments, grading)
-    report["segments"] = segment_report(record, truths, cal)  # type: ignore[arg-type]
+    report["segments"] = segment_report(record, truths, cal)
     report["firmware"] = result.firmware
     if record.problems:
         report["firmware_record_problems"] = record.problems

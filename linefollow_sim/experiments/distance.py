@@ -215,7 +215,7 @@ def fit_calibration(
             f"calibration did not converge (eq. 1 bias {bias_left * 100:.2f} cm, "
             f"eq. 2 {bias_right * 100:.2f} cm)"
         )
-    return cal  # type: ignore[return-value]
+    return cal
 
 
 def calibrate(
@@ -289,7 +289,7 @@ def distance_table(
 
 def format_table(result: dict, estimators: tuple[str, ...] = TABLE_ESTIMATORS) -> str:
     """The table as text, laid out like the paper's Table I (one column per length)."""
-    rows = result["rows"]  # type: ignore[index]
+    rows = result["rows"]
     names = {
         "raw": "Length from wheel encoder",
         "eq2": "Length from eq. (2)",
@@ -314,7 +314,7 @@ def format_table(result: dict, estimators: tuple[str, ...] = TABLE_ESTIMATORS) -
         f"mean absolute error, % ({result['follower']} follower, {result['trials']} trials each):"
     )
     for name in estimators:
-        lines.append(f"  {name:<9} {result['mean_abs_error_pct'][name]:.3f}")  # type: ignore[index]
+        lines.append(f"  {name:<9} {result['mean_abs_error_pct'][name]:.3f}")
     return "\n".join(lines)
 
 

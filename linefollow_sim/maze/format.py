@@ -138,10 +138,10 @@ def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
                 raise MazeFormatError(f"{where}: edge {a}-{b} names unknown point '{p}'")
         if a == b:
             raise MazeFormatError(f"{where}: edge {a}-{b} joins a point to itself")
-        key = frozenset((a, b))
-        if key in seen_edges:
+        pair = frozenset((a, b))
+        if pair in seen_edges:
             raise MazeFormatError(f"{where}: edge {a}-{b} is listed twice")
-        seen_edges.add(key)
+        seen_edges.add(pair)
         (xa, ya), (xb, yb) = points[a], points[b]
         if abs(xa - xb) > _EPS_CM and abs(ya - yb) > _EPS_CM:
             raise MazeFormatError(
@@ -179,13 +179,13 @@ def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
         x, y = points[p]
         dirs: dict[int, str] = {}
         for n in nbrs:
-            d = direction_number(points[n][0] - x, points[n][1] - y)
-            if d in dirs:
+            way = direction_number(points[n][0] - x, points[n][1] - y)
+            if way in dirs:
                 raise MazeFormatError(
-                    f"{where}: edges {p}-{dirs[d]} and {p}-{n} leave point '{p}' "
+                    f"{where}: edges {p}-{dirs[way]} and {p}-{n} leave point '{p}' "
                     "in the same direction"
                 )
-            dirs[d] = n
+            dirs[way] = n
         if len(dirs) == 2 and (set(dirs) == {1, 3} or set(dirs) == {2, 4}):
             raise MazeFormatError(
                 f"{where}: point '{p}' joins two edges in a straight line; a robot cannot see it "

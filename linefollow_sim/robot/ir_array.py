@@ -28,7 +28,7 @@ class IRArray:
         # float32: half the memory of a large floor; a memoryview still yields Python floats.
         blurred = np.ascontiguousarray(floor.blurred(params.footprint_sigma_m), dtype=np.float32)
         self._rows, self._cols = blurred.shape
-        self._pixels = memoryview(blurred.ravel())
+        self._pixels = memoryview(blurred.ravel())  # type: ignore[arg-type]
         self._keep = blurred  # owns the buffer behind the memoryview
         self._x0 = floor.x0_m
         self._y1 = floor.y1_m

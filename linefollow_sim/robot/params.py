@@ -323,7 +323,7 @@ class RobotTruth:
         return tuple(self.sensor_lateral_m + (mid - i) * self.sensor_pitch_m for i in range(count))
 
     def as_dict(self) -> dict[str, float]:
-        return {name: getattr(self, name) for name in self.__slots__}  # type: ignore[attr-defined]
+        return {name: getattr(self, name) for name in self.__slots__}
 
 
 def load_robot_params(path: str | Path) -> RobotParams:

@@ -57,7 +57,7 @@ def load_class(ref: str, what: str = "firmware") -> type:
         raise FirmwareError(f"{what} {ref!r}: {target} has no {name}")
     if not callable(cls):
         raise FirmwareError(f"{what} {ref!r}: {name} is not a class")
-    return cls  # type: ignore[no-any-return]
+    return cls
 
 
 def resolve(ref: str | type, what: str = "firmware") -> type:
@@ -81,5 +81,5 @@ def build_firmware(spec: FirmwareSpec, geometry: RobotGeometry) -> Any:
 def firmware_name(controller: Any) -> str:
     """What the report calls a firmware: the built-in's navigator, else its class."""
     if isinstance(controller, Mission):
-        return str(controller.navigator.name)
+        return str(getattr(controller.navigator, "name", type(controller.navigator).__name__))
     return type(controller).__name__

@@ -23,8 +23,8 @@ class RunLog:
         self._phase_ids: dict[str, int] = {}
         self._stage_ids: dict[str, int] = {}
         self.marks: list[tuple[float, str]] = []  # (t_s, what happened)
-        self._cols = {name: array("d") for name in _FLOATS}
-        self._ints = {name: array("q") for name in _INTS}
+        self._cols: dict[str, array[float]] = {name: array("d") for name in _FLOATS}
+        self._ints: dict[str, array[int]] = {name: array("q") for name in _INTS}
         self._ir = array("h")
         self.finished = False
         # The columns as numpy arrays, filled by finish().
@@ -83,9 +83,9 @@ class RunLog:
         """Expose the columns as numpy arrays (float64; ids and counts int64; ir_raw int16)."""
         for name, col in self._cols.items():
             setattr(self, name, np.frombuffer(col, dtype=np.float64) if col else np.zeros(0))
-        for name, col in self._ints.items():
+        for name, icol in self._ints.items():
             setattr(
-                self, name, np.frombuffer(col, dtype=np.int64) if col else np.zeros(0, np.int64)
+                self, name, np.frombuffer(icol, dtype=np.int64) if icol else np.zeros(0, np.int64)
             )
         ir = np.frombuffer(self._ir, dtype=np.int16) if self._ir else np.zeros(0, np.int16)
         self.ir_raw = ir.reshape(-1, self.sensor_count)

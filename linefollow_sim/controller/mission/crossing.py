@@ -13,10 +13,11 @@ is the end zone (phase ``end_zone``).
 
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.mission.events import decide
+from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import EXPLORE, LEFT, RIGHT, RUNNING, STRAIGHT
 
 
-class CrossingPhase:
+class CrossingPhase(Phase):
     name = "crossing"
 
     def __init__(self) -> None:
@@ -77,7 +78,7 @@ class CrossingPhase:
         return m.hold_axis()
 
 
-class ToCentrePhase:
+class ToCentrePhase(Phase):
     """Drive the axle onto the junction centre by encoder distance, then turn."""
 
     name = "to_centre"

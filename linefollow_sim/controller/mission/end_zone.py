@@ -10,10 +10,11 @@ on a short goal edge.)
 """
 
 from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, EXPLORE, EXPLORED, FINISHED
 
 
-class EndZonePhase:
+class EndZonePhase(Phase):
     name = "end_zone"
 
     def __init__(self) -> None:
@@ -40,7 +41,7 @@ class EndZonePhase:
         return STOP
 
 
-class ReversePhase:
+class ReversePhase(Phase):
     name = "reverse"
 
     def __init__(self) -> None:

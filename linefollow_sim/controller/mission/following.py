@@ -8,10 +8,11 @@
 
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.mission.events import decide
+from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, RUNNING
 
 
-class FollowPhase:
+class FollowPhase(Phase):
     name = "follow"
 
     def __init__(self) -> None:

@@ -27,39 +27,17 @@ from linefollow_sim.controller.mission.end_zone import EndZonePhase, ReversePhas
 from linefollow_sim.controller.mission.following import FollowPhase
 from linefollow_sim.controller.mission.motion import LineAxis, SlewLimiter, WheelSpeed
 from linefollow_sim.controller.mission.params import MissionParams
+from linefollow_sim.controller.mission.phase import Idle, Phase
 from linefollow_sim.controller.mission.turning import StopPhase, TurnPhase
-from linefollow_sim.controller.navigation import HandRuleNavigator, StopAtFirstDeadEnd
+from linefollow_sim.controller.navigation import HandRuleNavigator, Navigator, StopAtFirstDeadEnd
 from linefollow_sim.controller.odometry import Odometry
 from linefollow_sim.controller.planning import TimeModel
 from linefollow_sim.controller.preference import PreferenceNavigator
-from linefollow_sim.controller.segments import START, SegmentRecorder
+from linefollow_sim.controller.segments import START, Segment, SegmentRecorder
 from linefollow_sim.controller.vocab import EXPLORE, EXPLORED, FAST, LEFT, LOST, RIGHT, RUNNING
 
-PHASES = (
-    "calibrate",
-    "follow",
-    "crossing",
-    "to_centre",
-    "stop",
-    "turn",
-    "end_zone",
-    "reverse",
-    "done",
-    "lost",
-)
 
-
-class _Idle:
-    """``done`` and ``lost``: the robot stands still."""
-
-    def __init__(self, name: str) -> None:
-        self.name = name
-
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
-        return STOP
-
-
-def navigator_for(params: MissionParams):
+def navigator_for(params: MissionParams) -> Navigator:
     """The built-in navigator that ``params.algorithm`` names."""
     algorithm = params.algorithm
     if algorithm == "mapping":
@@ -83,7 +61,7 @@ class Mission:
         self,
         geometry: RobotGeometry,
         params: MissionParams | None = None,
-        navigator: object = None,
+        navigator: Navigator | None = None,
     ) -> None:
         params = params if params is not None else MissionParams()
         self.g = geometry
@@ -137,7 +115,7 @@ class Mission:
         self.turning = TurnPhase()
         self.end_zone = EndZonePhase()
         self.reversing = ReversePhase()
-        self._phases = {}
+        self._phases: dict = {}
         for ph in (
             self.following,
             self.crossing,
@@ -146,12 +124,12 @@ class Mission:
             self.turning,
             self.end_zone,
             self.reversing,
-            _Idle("done"),
-            _Idle("lost"),
+            Idle("done"),
+            Idle("lost"),
         ):
             self._phases[ph.name] = ph
         self.phase = "calibrate"
-        self._current = None
+        self._current: Phase = self.following  # once calibrated
 
     # -- the contract ------------------------------------------------------------------
     @property
@@ -169,7 +147,7 @@ class Mission:
         odo = self.odo
         return odo.x_m, odo.y_m, odo.heading_rad
 
-    def step(self, frame: Frame) -> Command:
+    def step(self, frame: Frame) -> tuple:
         """One control tick: update odometry and sensing, run the phase, return duties."""
         odo = self.odo
         odo.update(frame)
@@ -216,7 +194,7 @@ class Mission:
         self.recorder.open(self.odo, counts, start_event, self.stage, offset_m)
         self.seg_t0 = self.now
 
-    def close_segment(self, end_event: int, offset_m: float):
+    def close_segment(self, end_event: int, offset_m: float) -> Segment | None:
         f = self.follower
         return self.recorder.close(
             self.odo, (f.right_turns, f.left_turns, f.rotations), end_event, offset_m

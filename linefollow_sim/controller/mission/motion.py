@@ -30,7 +30,7 @@ class SlewLimiter:
         self._out = (0.0, 0.0)
         self._t = 0.0
 
-    def limit(self, cmd: Command, t_s: float) -> Command:
+    def limit(self, cmd: tuple, t_s: float) -> tuple:
         step = self.rate * (t_s - self._t)
         self._t = t_s
         if cmd == self._out:  # the usual tick: nothing to limit

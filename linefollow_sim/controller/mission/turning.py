@@ -17,10 +17,11 @@ import math
 
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.line_sensor import dark_runs
+from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, EXPLORE, LEFT, RETURN
 
 
-class StopPhase:
+class StopPhase(Phase):
     name = "stop"
 
     def __init__(self) -> None:
@@ -55,7 +56,7 @@ class StopPhase:
         return m.turning.step(m, t, s, mask, offset)
 
 
-class TurnPhase:
+class TurnPhase(Phase):
     name = "turn"
 
     def __init__(self) -> None:

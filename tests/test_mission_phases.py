@@ -1,0 +1,248 @@
+"""The built-in firmware's phases, each driven on its own with synthetic sensing.
+
+A phase sees (t, s, mask, offset): time, distance driven, the dark sensors and the line's
+position. These tests put a Mission into one phase and feed it exactly what would come.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from linefollow_sim.controller.check import check_controller
+from linefollow_sim.controller.contract import STOP, Frame, RobotGeometry
+from linefollow_sim.controller.mission import Mission, MissionParams
+from linefollow_sim.controller.mission.motion import LineAxis, SlewLimiter, WheelSpeed, ramp
+from linefollow_sim.controller.navigation import Navigator
+from linefollow_sim.controller.vocab import BACK, EXPLORED, LEFT, LOST, RIGHT, STRAIGHT
+from linefollow_sim.controller.window import RecentWindow
+
+G = RobotGeometry()
+LEFT_HALF, RIGHT_HALF, CENTRE = 0b00001111, 0b11110000, 0b00011000
+
+
+class Scripted(Navigator):
+    """Answers from a list; records what it was asked."""
+
+    name = "scripted"
+
+    def __init__(self, *answers: str) -> None:
+        self.answers = list(answers)
+        self.asked: list[tuple[frozenset, bool]] = []
+
+    def choose(self, ways, at):
+        self.asked.append((ways, at.goal))
+        return self.answers.pop(0)
+
+
+def _mission(*answers: str) -> tuple[Mission, Scripted]:
+    nav = Scripted(*answers)
+    m = Mission(G, MissionParams(), nav)
+    m.go("follow")  # as if calibrated
+    m.open_segment(-1)
+    return m, nav
+
+
+def _stand_still(m: Mission) -> None:
+    m.speed.clear()
+
+
+def test_the_mission_keeps_the_contract():
+    assert check_controller(Mission) == []
+    m = Mission(G)
+    assert (m.done, m.waiting_for_start, m.stage, m.phase) == (False, False, "explore", "calibrate")
+    assert m.pose_estimate() == (0.0, 0.0, math.pi / 2)
+
+
+def _spin_up(m: Mission, readings, ticks: int = 3000) -> list[float]:
+    """Step the mission on wheels that go where the duties say (full duty: 0.5 m/s)."""
+    left_m = right_m = 0.0
+    per = G.metres_per_count
+    seen = []
+    for k in range(ticks):
+        frame = Frame(k * 0.002, readings(k), round(left_m / per), round(right_m / per), False)
+        left, right = m.step(frame)
+        left_m += left * 0.5 * 0.002
+        right_m += right * 0.5 * 0.002
+        seen.append(m.odo.rotation_rad)
+        if m.phase != "calibrate":
+            break
+    return seen
+
+
+def test_calibration_sweeps_the_array_both_ways_then_follows():
+    m = Mission(G)
+    seen = _spin_up(m, lambda k: (100 + (k % 2) * 800,) * 8)  # tape and floor in turn
+    assert m.phase == "follow"
+    assert max(seen) == pytest.approx(math.radians(55), abs=math.radians(3))
+    assert min(seen) == pytest.approx(-math.radians(55), abs=math.radians(3))
+    assert abs(seen[-1]) < math.radians(2)
+    assert m.calibration.contrast() == 800
+
+
+def test_calibration_that_sees_no_contrast_loses_the_robot():
+    m = Mission(G)
+    _spin_up(m, lambda k: (500 + k % 3,) * 8)
+    assert m.status == LOST and "too little contrast (2 counts)" in m.reason
+
+
+def test_follow_hands_a_half_dark_array_to_the_crossing():
+    m, _ = _mission()
+    cmd = m.following.step(m, 1.0, 0.30, LEFT_HALF, 0.02)
+    assert m.phase == "crossing" and m.crossing.ways == {LEFT}
+    assert cmd == m.hold_axis()  # across the junction the encoders hold the line's direction
+
+
+def test_follow_turns_round_where_the_tape_ends():
+    m, nav = _mission(BACK)
+    s = 0.40
+    for k in range(20):  # the tape is gone from s = 0.40 on
+        m.edge_s = s
+        m.following.step(m, 1.0 + k * 0.002, s, 0, None)
+        s += 0.001
+        if m.phase != "follow":
+            break
+    assert nav.asked == [(frozenset(), False)]
+    assert m.phase == "stop" and m.stopping.pending == BACK
+    event = m.junctions[-1]
+    assert event.kind == "dead_end"
+    # The dead end's point: half a tape before where the tape ended, an offset ahead.
+    expected = 0.40 - s + 0.001 + G.sensor_offset_m - 0.019 / 2 - 0.003
+    assert event.ahead_m == pytest.approx(expected, abs=1e-9)
+
+
+def _cross(m: Mission, masks: list[int], s0: float = 0.5) -> float:
+    s = s0
+    m.edge_s = s
+    m.following.step(m, 2.0, s, masks[0], 0.0)
+    for mask in masks[1:]:
+        s += 0.001
+        m.edge_s = s - 0.0005
+        m.crossing.step(m, 2.0 + s, s, mask, 0.0 if mask else None)
+        if m.phase != "crossing":
+            break
+    return s
+
+
+def test_the_crossing_reads_a_t_junction_and_finds_its_centre():
+    m, nav = _mission(LEFT)
+    # 19 mm of the left half dark (the branch tape), then only the line ahead.
+    _cross(m, [LEFT_HALF] * 19 + [CENTRE] * 40)
+    assert nav.asked == [(frozenset({LEFT, STRAIGHT}), False)]
+    assert m.phase == "to_centre"
+    # The centre: midway across the branch tape, one sensor offset ahead of the array.
+    begin, end = m.crossing.begin_s, m.crossing.end_s
+    assert m.to_centre.centre_s == pytest.approx(0.5 * (begin + end) + G.sensor_offset_m)
+    assert m.junctions[-1].ways == (LEFT, STRAIGHT)
+
+
+def test_straight_on_goes_back_to_following():
+    m, nav = _mission(STRAIGHT)
+    _cross(m, [RIGHT_HALF] * 19 + [CENTRE] * 40)
+    assert nav.asked[0][0] == frozenset({RIGHT, STRAIGHT})
+    assert m.phase == "follow"
+
+
+def test_to_centre_starts_the_turn_a_brake_lead_before_the_centre():
+    m, _ = _mission()
+    m.to_centre.begin(1.0, LEFT)
+    m.go("to_centre")
+    assert m.to_centre.step(m, 3.0, 0.99, 0, None) == m.hold_axis()
+    assert m.phase == "to_centre"
+    assert m.to_centre.step(m, 3.0, 1.0 - m.p.brake_lead_m, 0, None) == STOP
+    assert m.phase == "stop" and m.stopping.pending == LEFT
+
+
+def _rotate(m: Mission, rad: float) -> None:
+    arc = rad * G.wheel_base_m / 2
+    m.odo.left_m, m.odo.right_m = -arc, arc
+
+
+def test_a_turn_takes_the_new_line_once_it_reaches_the_centre():
+    m, _ = _mission()
+    m.begin_turn(LEFT)
+    _stand_still(m)
+    m.stopping.step(m, 4.0, 0.0, 0, None)
+    assert m.phase == "turn"
+    _rotate(m, math.radians(30))  # before the guard nothing counts
+    assert m.turning.step(m, 4.1, 0.0, 0b00000011, 0.0) == (-m.p.turn_duty, m.p.turn_duty)
+    _rotate(m, math.radians(70))
+    slow = m.turning.step(m, 4.2, 0.0, 0b00000011, 0.0)  # coming in from the left
+    assert slow == (-m.p.turn_slow_duty, m.p.turn_slow_duty)
+    assert m.turning.step(m, 4.3, 0.0, 0b00011000, 0.0) == STOP  # at the centre: take it
+    assert m.phase == "stop" and m.stopping.pending == ""
+
+
+def test_a_turn_that_finds_no_line_loses_the_robot():
+    m, _ = _mission()
+    m.begin_turn(LEFT)
+    _stand_still(m)
+    m.stopping.step(m, 4.0, 0.0, 0, None)
+    _rotate(m, m.p.max_turn_rad + 0.01)
+    assert m.turning.step(m, 5.0, 0.0, 0, None) == STOP
+    assert m.status == LOST and "turn found no line" in m.reason
+
+
+def test_the_end_zone_is_a_long_dark_crossing_and_the_robot_stops_in_it():
+    m, nav = _mission("stop")
+    s = _cross(m, [0xFF] * 80)
+    assert nav.asked == [(frozenset(), True)]
+    assert m.phase == "end_zone"
+    # Drive the axle into the zone, stand still: the exploration is over.
+    while m.phase == "end_zone":
+        s += 0.001
+        _stand_still(m)
+        m.end_zone.step(m, 9.0, s, 0xFF, None)
+    assert m.status == EXPLORED and m.waiting_for_start and not m.done
+
+
+def test_mapping_past_the_goal_backs_out_of_the_zone_and_turns_blind():
+    m, _ = _mission(BACK)
+    s = _cross(m, [0xFF] * 80)
+    while m.phase == "end_zone":
+        s += 0.001
+        _stand_still(m)
+        m.end_zone.step(m, 9.0, s, 0xFF, None)
+    assert m.phase == "reverse"
+    assert m.reversing.to_s == pytest.approx(m.end_zone.edge_s + G.sensor_offset_m)
+    left, right = m.reversing.step(m, 9.5, s, 0xFF, None)
+    assert left < 0 and right < 0
+    _stand_still(m)
+    m.reversing.step(m, 9.6, m.reversing.to_s - 0.001, 0xFF, None)
+    assert m.turning.blind and m.stopping.pending == BACK
+
+
+def test_ramp_and_slew_limit_only_growth():
+    assert ramp(0.0, 0.5, 0.1) == pytest.approx(0.1)
+    assert ramp(0.5, 0.0, 0.1) == 0.0  # braking acts at once
+    assert ramp(0.3, -0.3, 0.1) == pytest.approx(-0.1)  # reversal: via the brake
+    slew = SlewLimiter(8.0)
+    out = slew.limit((0.5, 0.5), 0.01)
+    assert out == pytest.approx((0.08, 0.08))
+    assert slew.limit((0.0, 0.0), 0.02) == (0.0, 0.0)
+
+
+def test_wheel_speed_comes_from_a_window_of_positions():
+    speed = WheelSpeed(ticks=3)
+    assert speed.mps == 0.0
+    for k in range(5):
+        speed.add(k * 0.002, 0.001 * k, 0.002 * k)  # right wheel at 1 m/s
+    assert speed.mps == pytest.approx(1.0)
+
+
+def test_the_line_axis_is_the_mean_heading_over_the_window():
+    axis = LineAxis(window_m=0.1)
+    for k in range(300):  # a follower weaving by +-0.1 rad about the line
+        axis.add(k * 0.001, 0.1 * math.sin(k / 10))
+    assert abs(axis.mean(0.299, 9.0)) < 0.02
+    assert LineAxis(0.1).mean(0.0, 0.7) == 0.7  # nothing followed yet: the fallback
+
+
+def test_recent_window_keeps_the_last_values_oldest_first():
+    w = RecentWindow(3)
+    for v in range(5):
+        w.append(v)
+    assert list(w) == [2, 3, 4] and (w.oldest(), w.newest(), len(w)) == (2, 4, 3)
+    w.clear()
+    assert list(w) == [] and len(w) == 0
