@@ -80,9 +80,41 @@ def test_old_point_is_a_coordinate_match_within_the_tolerance():
         MappingParams(objective="fun")
     nav = MappingNavigator(MappingParams(tolerance_m=0.05))
     nav.coordinate += [(0.0, 0.8), (1.12, 0.8)]
-    assert nav._locate((0.03, 0.79)) == 1  # 3.2 cm away: the same point
-    assert nav._locate((0.0, 0.86)) is None  # 6 cm away: a new one
-    assert nav._locate((1.1, 0.8)) == 2
+    assert nav._locate((0.03, 0.79), 0) == 1  # 3.2 cm away: the same point
+    assert nav._locate((0.0, 0.86), 0) is None  # 6 cm away: a new one
+    assert nav._locate((1.1, 0.8), 0) == 2
+
+
+def _cross_grid_nav(tolerance_m: float = 0.06) -> MappingNavigator:
+    """A map that knows two crosses 12 cm apart: 1 at (0, 0.5), 2 at (0, 0.62)."""
+    nav = MappingNavigator(MappingParams(tolerance_m=tolerance_m))
+    cross = {1, 2, 3, 4}
+    nav.coordinate += [(0.0, 0.5), (0.0, 0.62)]
+    nav.ways += [set(cross), set(cross)]
+    nav.type += [3, 3]
+    nav.driven += [set(), set()]
+    return nav
+
+
+def test_a_point_never_matches_the_one_just_left_nor_reaches_a_neighbour():
+    """On a 12 cm grid, twice the 6 cm tolerance would reach the next cross."""
+    nav = _cross_grid_nav()
+    nav.direction = 2  # leaving 1 northwards
+    # Arriving 11 cm north of 1 (a short measurement of the 12 cm edge): it is 2, not 1.
+    assert nav._locate((0.0, 0.61), 1, {1, 2, 3, 4}) == 2
+    # 2 cm from 1 and 10 cm from 2: never the point just left; 2 is out of reach.
+    assert nav._locate((0.0, 0.52), 1, {1, 2, 3, 4}) is None
+    # The wide reach for agreeing ways stops at 3/4 of the 12 cm point separation.
+    assert nav._locate((0.0, 0.711), 0, {1, 2, 3, 4}) is None  # 9.1 cm from 2
+    assert nav._locate((0.0, 0.709), 0, {1, 2, 3, 4}) == 2  # 8.9 cm from 2
+
+
+def test_a_match_must_have_the_arrival_side_free():
+    nav = _cross_grid_nav()
+    nav.neighbour[(2, 4)] = 1  # 2's south side leads to 1
+    nav.direction = 2  # arriving heading north: from 2's south side
+    assert nav._locate((0.0, 0.62), 0, {1, 2, 3, 4}) is None  # but we come from 0, not 1
+    assert nav._locate((0.0, 0.62), 1, {1, 2, 3, 4}) == 2
 
 
 @pytest.mark.parametrize("follower", ["pid", "bangbang"])

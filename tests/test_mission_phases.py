@@ -231,12 +231,22 @@ def test_wheel_speed_comes_from_a_window_of_positions():
     assert speed.mps == pytest.approx(1.0)
 
 
-def test_the_line_axis_is_the_mean_heading_over_the_window():
-    axis = LineAxis(window_m=0.1)
-    for k in range(300):  # a follower weaving by +-0.1 rad about the line
-        axis.add(k * 0.001, 0.1 * math.sin(k / 10))
-    assert abs(axis.mean(0.299, 9.0)) < 0.02
-    assert LineAxis(0.1).mean(0.0, 0.7) == 0.7  # nothing followed yet: the fallback
+def test_the_line_axis_is_the_mean_heading_corrected_by_the_swing():
+    """A robot driving 10 degrees across a line: its heading never once points along the
+    line, yet the array, seeing the line slide sideways, says where the line points."""
+    axis = LineAxis(window_m=0.1, sensor_offset_m=0.04)
+    slant = math.radians(10.0)
+    for k in range(101):  # 10 cm at 10 degrees to the line (its axis at heading 0)
+        s = k * 0.001
+        axis.add(s, slant, 0.005 - s * math.tan(slant))  # the line slides rightwards
+    assert axis.mean(0.1, 9.0) == pytest.approx(0.0, abs=math.radians(0.5))
+    weave = LineAxis(window_m=0.1, sensor_offset_m=0.04)
+    for k in range(301):  # a follower weaving by +-0.1 rad about the line, settled
+        s = k * 0.001
+        psi = 0.1 * math.sin(s / 0.01)
+        weave.add(s, psi, -0.01 * (0.1 * -math.cos(s / 0.01) + 0.1) - 0.04 * psi)
+    assert abs(weave.mean(0.3, 9.0)) < 0.02
+    assert LineAxis(0.1, 0.04).mean(0.0, 0.7) == 0.7  # nothing followed yet: the fallback
 
 
 def test_recent_window_keeps_the_last_values_oldest_first():

@@ -49,8 +49,10 @@ class MappingParams(Params):
     Beyond the paper (``topology`` and ``loop_closure`` both false: the paper's
     fixed-tolerance coordinate match): ``topology``: arriving along an edge already driven,
     the point is that edge's other end, whatever the coordinates say; a coordinate match
-    must also agree in its ways (Type and directions), and may then lie up to twice the
-    tolerance away. ``loop_closure``: when a new edge reaches a known point, every
+    must also agree in its ways (Type and directions) and have no other neighbour on the
+    side the robot arrives from, and may then lie up to twice the tolerance away, but
+    never three quarters of ``point_separation_m`` (the closest two points of a maze may
+    be: the maze format's minimum). ``loop_closure``: when a new edge reaches a known point, every
     coordinate is re-solved by least squares over all measured edge vectors (the drift
     spread round the loop instead of left at the point where it closed).
     """
@@ -73,6 +75,14 @@ class MappingParams(Params):
             choices=("distance", "time"),
         ),
         Param("topology", True, "", "beyond the paper: match points by the edges driven"),
+        Param(
+            "point_separation_m",
+            0.12,
+            "m",
+            "the closest two points of a maze may be (the maze format's minimum)",
+            lo=0.02,
+            hi=10.0,
+        ),
         Param("loop_closure", True, "", "beyond the paper: least-squares coordinates on loops"),
         Param(
             "return_to_start",
@@ -85,6 +95,7 @@ class MappingParams(Params):
     tolerance_m: float
     objective: str
     topology: bool
+    point_separation_m: float
     loop_closure: bool
     return_to_start: str
 
@@ -156,16 +167,28 @@ class MappingNavigator(Navigator):
         return adj
 
     # -- exploring -----------------------------------------------------------------------
-    def _locate(self, coord: tuple, outs: set | None = None) -> int | None:
-        """The known point at ``coord``: within the tolerance, or (with the topology check
-        and ways ``outs`` that agree) within twice it."""
+    def _locate(self, coord: tuple, prev: int, outs: set | None = None) -> int | None:
+        """The known point at ``coord``, reached from ``prev`` along a new edge: within the
+        tolerance (the paper's rule, ``outs`` None), or, with the topology check: never
+        ``prev`` itself (the robot just drove a measured edge away from it), ways ``outs``
+        that agree, within twice the tolerance capped below the closest two points of a
+        maze may be."""
+        p = self.p
+        tol = p.tolerance_m
+        wide = min(2.0 * tol, 0.75 * p.point_separation_m)
+        arrival_side = opposite(self.direction)
         best, best_d = None, math.inf
         for n, (x, y) in enumerate(self.coordinate):
+            if n == prev and outs is not None:
+                continue
             d = length(x - coord[0], y - coord[1])
             agrees = outs is not None and self.ways[n] == outs
-            reach = self.p.tolerance_m * (2.0 if agrees else 1.0)
-            if outs is not None and self.p.topology and not agrees:
-                continue  # a different kind of point cannot be this one
+            if outs is not None and p.topology:
+                if not agrees:
+                    continue  # a different kind of point cannot be this one
+                if self.neighbour.get((n, arrival_side), prev) != prev:
+                    continue  # that side of it leads somewhere else already
+            reach = wide if agrees else tol
             if d < reach and d < best_d:
                 best, best_d = n, d
         return best
@@ -180,7 +203,7 @@ class MappingNavigator(Navigator):
         known = self.neighbour.get((prev, self.direction)) if self.p.topology else None
         n = known
         if n is None:
-            n = self._locate(coord, outs if self.p.topology else None)
+            n = self._locate(coord, prev, outs if self.p.topology else None)
         # A loop closes when a new edge reaches a known point; re-solving is worth it only
         # when the two estimates of that point disagree (by more than 2 mm).
         closes_loop = False

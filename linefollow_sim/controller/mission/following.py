@@ -49,6 +49,6 @@ class FollowPhase(Phase):
                 return STOP
             return m.last_cmd
         self.gap_start = None
-        m.axis.add(s, m.odo.rotation_rad)
+        m.axis.add(s, m.odo.rotation_rad, offset)
         left, right = m.follower.command(offset, t, m.odo)
         return Command(left, right)

@@ -95,7 +95,7 @@ class Mission:
         self.recorder = SegmentRecorder()
         self.time_model = TimeModel()  # measured while exploring, for time-optimal plans
         self.speed = WheelSpeed()
-        self.axis = LineAxis(params.axis_window_m)
+        self.axis = LineAxis(params.axis_window_m, geometry.sensor_offset_m)
         self.slew = SlewLimiter(params.max_duty_rate_per_s)
         self.seg_t0 = 0.0
         self.turn_t0 = 0.0

@@ -68,27 +68,50 @@ class WheelSpeed:
 
 
 class LineAxis:
-    """The line's direction: the mean encoder heading over the last ``window_m`` of
-    following (a follower's heading swings about the line), and the one held across a
-    junction (``held_rad``), where the array cannot steer."""
+    """The line's direction in the encoders' heading, from the last ``window_m`` of
+    following, and the one held across a junction (``held_rad``), where the array cannot
+    steer.
 
-    def __init__(self, window_m: float, samples: int = 400) -> None:
+    A follower's heading swings about the line, and right after a turn the swing has not
+    settled, so the mean heading alone is off by as much as 20 degrees on a short segment.
+    The array says how far the robot's swing took it across the line: the array's
+    lateral position ``e`` relative to the line grows as ``de/ds = (psi - axis) + L
+    dpsi/ds`` (L the array's offset ahead of the axle), so over the window
+
+        axis = mean(psi) + (offset_end - offset_start + L (psi_end - psi_start)) / span
+
+    (``offset`` the line's position across the array, left positive): the mean heading
+    corrected by where the swing left the robot.
+    """
+
+    def __init__(self, window_m: float, sensor_offset_m: float, samples: int = 400) -> None:
         self.window_m = window_m
-        self._samples = RecentWindow(samples)  # (distance m, rotation rad)
+        self.sensor_offset_m = sensor_offset_m
+        self._samples = RecentWindow(samples)  # (distance m, rotation rad, line offset m)
         self.held_rad = 0.0
 
-    def add(self, s_m: float, rotation_rad: float) -> None:
-        self._samples.append((s_m, rotation_rad))
+    def add(self, s_m: float, rotation_rad: float, offset_m: float) -> None:
+        self._samples.append((s_m, rotation_rad, offset_m))
 
     def clear(self) -> None:
         self._samples.clear()
 
     def mean(self, s_m: float, fallback_rad: float) -> float:
-        """Mean heading over the last ``window_m`` before ``s_m`` (``fallback_rad`` if none)."""
-        recent = [psi for d, psi in self._samples if d >= s_m - self.window_m]
+        """The line's direction over the last ``window_m`` before ``s_m`` (``fallback_rad``
+        if nothing was followed)."""
+        recent = [v for v in self._samples if v[0] >= s_m - self.window_m]
         if not recent:
             return fallback_rad
-        return sum(recent) / len(recent)
+        total = 0.0
+        for v in recent:
+            total += v[1]
+        mean = total / len(recent)
+        d0, psi0, off0 = recent[0]
+        d1, psi1, off1 = recent[-1]
+        span = d1 - d0
+        if span < 0.02:  # too little following to read the swing from
+            return mean
+        return mean + (off1 - off0 + self.sensor_offset_m * (psi1 - psi0)) / span
 
     def hold(self, s_m: float, fallback_rad: float) -> None:
         """From here on hold the line's present direction."""

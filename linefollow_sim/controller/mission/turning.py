@@ -10,7 +10,7 @@ and hands over to ``follow``.
 the new line sweeps in from the side it turns towards; the robot slows while it comes and
 takes it when it reaches the centre. Past ``max_turn_rad`` with no line, the robot is
 lost. A blind turn (after backing out of the end zone, where the array sees black all
-round) turns round by the encoders alone.
+round) turns round by the encoders alone, slowing over the last degrees.
 """
 
 import math
@@ -80,10 +80,14 @@ class TurnPhase(Phase):
             return m.fail(f"turn found no line within {math.degrees(self.max_rad):.0f} deg")
         duty = m.p.turn_duty
         if self.blind:
-            if turned >= math.pi - math.radians(2.0):
+            # By the encoders alone: slow down over the last degrees, or the brake carries
+            # the robot 15-20 degrees past the line it is to follow.
+            left = math.pi - turned
+            if left <= math.radians(1.5):
                 self.blind = False
                 m.go("stop")
                 return STOP
+            duty = min(duty, max(0.06, 0.5 * left))
         elif turned >= self.min_rad:
             runs = dark_runs(mask, m.g.sensor_count)
             if runs:
