@@ -192,10 +192,10 @@ def test_end_zone_must_hold_only_the_goal_edge(write_maze):
     F = [60, 60]
     C = [0, 100]
     D = [56, 100]
-    E = [56, 70]
+    E = [56, 73]
     """
-    load_maze(write_maze(other))  # E is 4 cm from the 12 cm zone around F: fine
-    crowded = other.replace("E = [56, 70]", "E = [56, 67]")
+    load_maze(write_maze(other))  # E is 7 cm from the 12 cm zone around F: fine
+    crowded = other.replace("E = [56, 73]", "E = [56, 67]")
     assert "edge D-E runs through or next to the end zone" in _error(write_maze, crowded)
 
 
@@ -216,3 +216,92 @@ def test_bad_values(write_maze):
 def test_missing_file_is_a_clear_error(tmp_path):
     with pytest.raises(MazeFormatError, match="no such file"):
         load_maze(tmp_path / "nope.toml")
+
+
+def test_edges_shorter_than_the_robot_can_map_are_refused(write_maze):
+    text = VALID.replace("A = [0, 40]", "A = [0, 8]").replace("F = [40, 40]", "F = [40, 8]")
+    assert "edge S-A is 8.0 cm long; the shortest edge the robot maps is 12 cm" in _error(
+        write_maze, text
+    )
+    load_maze(
+        write_maze(
+            VALID.replace("A = [0, 40]", "A = [0, 12]").replace("F = [40, 40]", "F = [40, 12]")
+        )
+    )
+
+
+def test_two_dead_ends_8_cm_apart_are_too_close(write_maze):
+    text = """
+    name = "x"
+    start = "S"
+    goal = "F"
+    edges = [["S", "A"], ["A", "B"], ["A", "C"], ["C", "D"], ["D", "E"], ["A", "F"]]
+    [points]
+    S = [0, 0]
+    A = [0, 40]
+    B = [30, 40]
+    C = [0, 80]
+    D = [36, 80]
+    E = [36, 46]
+    F = [-40, 40]
+    """
+    assert "points 'B' and 'E' are 8.5 cm apart; any two points must be at least 12 cm" in (
+        _error(write_maze, text)
+    )
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("line_width = nan", "'line_width' must be a finite number"),
+        ("scale = inf", "'scale' must be a finite number"),
+        ("floor_reflectance = nan", "'floor_reflectance' must be a finite number"),
+        ("line_width = 0.1", "'line_width' must be >= 0.3 and <= 6"),
+        ("scale = 1" + "0" * 400, "'scale' is far too large (401 digits)"),
+    ],
+)
+def test_every_number_is_finite_and_in_range(write_maze, line, message):
+    assert message in _error(write_maze, line + "\n" + VALID)
+
+
+@pytest.mark.parametrize(
+    ("point", "message"),
+    [
+        ("A = [0, nan]", "coordinates must be finite"),
+        ("A = [0, inf]", "coordinates must be finite"),
+        ("A = [0, 1" + "0" * 400 + "]", "far too large coordinate"),
+        ("A = [0, 200000]", "within 1000 m of the origin"),
+    ],
+)
+def test_coordinates_are_finite_and_bounded(write_maze, point, message):
+    assert message in _error(write_maze, VALID.replace("A = [0, 40]", point))
+
+
+def test_files_that_are_not_maze_text_are_clear_errors(tmp_path):
+    bad = tmp_path / "latin1.toml"
+    bad.write_bytes(b'name = "caf\xe9"\n')
+    with pytest.raises(MazeFormatError, match="not UTF-8 text"):
+        load_maze(bad)
+    with pytest.raises(MazeFormatError, match="not a regular file"):
+        load_maze(tmp_path)
+    with pytest.raises(MazeFormatError, match="not a regular file"):
+        load_maze("/dev/zero")
+    import os
+
+    fifo = tmp_path / "pipe.toml"
+    os.mkfifo(fifo)
+    with pytest.raises(MazeFormatError, match="not a regular file"):
+        load_maze(fifo)  # and does not hang waiting for a writer
+    big = tmp_path / "big.toml"
+    big.write_text("# " + "x" * 1_100_000)
+    with pytest.raises(MazeFormatError, match="larger than 1000 kB"):
+        load_maze(big)
+
+
+def test_a_60_by_60_maze_validates(tmp_path):
+    from linefollow_sim.maze.format import maze_from_mapping
+    from linefollow_sim.maze.generate import generate_mapping
+
+    data = generate_mapping(60, 60, 0.3, 1)
+    maze = maze_from_mapping(data)  # the speed is measured by scripts/bench.py
+    assert len(maze.points) > 2000

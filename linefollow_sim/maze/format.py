@@ -3,6 +3,17 @@
 A v1 maze is the paper's class: straight tape segments meeting at right angles. Every
 rule below gives an error that names the file and the offending key, point or edge.
 Lengths in the file are centimetres (point coordinates times ``scale``); the model is SI.
+
+Rules, in the order they are checked: known keys only, every number finite and in range;
+points are [x, y] numbers within a kilometre and distinct; edges join two known points,
+once, along an axis; edges cross or touch only at a shared point, a point lies on no edge
+it does not end, tapes stay twice their width apart; no two edges leave a point the same
+way, no point joins two edges in a straight line; start and goal are different dead ends;
+every point is connected to the start; the end zone holds only the goal's own edge; every
+edge is at least ``MIN_EDGE_CM`` long and any two points at least ``MIN_SEPARATION_CM``
+apart (the robot tells points apart by where they are: closer ones merge in its map).
+Near-pair checks go through a spatial grid: a 60 x 60 maze validates in well under a
+second.
 """
 
 from __future__ import annotations
@@ -15,30 +26,43 @@ from typing import Any
 
 from linefollow_sim.errors import MazeFormatError
 from linefollow_sim.maze.model import Maze, direction_number
+from linefollow_sim.maze.spatial import SpatialGrid
 from linefollow_sim.toml_params import read_toml
 
 REQUIRED_KEYS = ("name", "start", "goal", "edges", "points")
 OPTIONAL_KEYS = {
-    # key: (default, minimum exclusive, maximum inclusive or None)
-    "scale": (1.0, 0.0, None),
-    "line_width": (1.9, 0.0, None),  # cm; 3/4 inch electrical tape
-    "end_zone_size": (12.0, 0.0, None),  # cm; side of the filled end-zone square
-    "floor_reflectance": (0.85, 0.0, 1.0),  # white melamine / paper, 0..1
-    "tape_reflectance": (0.05, -1e-12, 1.0),  # black vinyl tape, 0..1
+    # key: (default, low, high, low exclusive); all in cm or 0..1
+    "scale": (1.0, 0.0, 1000.0, True),
+    "line_width": (1.9, 0.3, 6.0, False),  # cm; 3/4 inch electrical tape
+    "end_zone_size": (12.0, 0.0, 100.0, True),  # cm; side of the filled end-zone square
+    "floor_reflectance": (0.85, 0.0, 1.0, True),  # white melamine / paper, 0..1
+    "tape_reflectance": (0.05, 0.0, 1.0, False),  # black vinyl tape, 0..1
 }
+MIN_EDGE_CM = 12.0  # the shortest edge the robot maps (its map merges closer points)
+MIN_SEPARATION_CM = 12.0  # the closest two points may be
+MAX_COORD_CM = 1e5  # a kilometre: larger is a typo (and no raster would hold it)
+MAX_POINTS = 20_000
 _EPS_CM = 1e-6
+
+Point = tuple[float, float]
 
 
 def _number(data: dict[str, Any], key: str, where: str) -> float:
     value = data[key]
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise MazeFormatError(f"{where}: '{key}' must be a number, got {value!r}")
-    return float(value)
+    try:
+        number = float(value)
+    except OverflowError:
+        raise MazeFormatError(
+            f"{where}: '{key}' is far too large ({len(str(value))} digits)"
+        ) from None
+    if not math.isfinite(number):
+        raise MazeFormatError(f"{where}: '{key}' must be a finite number, got {value!r}")
+    return number
 
 
-def _seg_distance(
-    a: tuple[float, float], b: tuple[float, float], c: tuple[float, float], d: tuple[float, float]
-) -> float:
+def _seg_distance(a: Point, b: Point, c: Point, d: Point) -> float:
     """Shortest distance between axis-aligned segments ab and cd (cm)."""
     # Axis-aligned segments are boxes; the distance between two boxes is per-axis gaps.
     ax0, ax1 = sorted((a[0], b[0]))
@@ -50,66 +74,26 @@ def _seg_distance(
     return math.hypot(gx, gy)
 
 
-def _on_segment(p: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> bool:
-    return _seg_distance(p, p, a, b) <= _EPS_CM
-
-
-def _check_end_zone(
-    where: str,
-    points: dict[str, tuple[float, float]],
-    edges: list[tuple[str, str]],
-    goal: str,
-    opts: dict[str, float],
-) -> None:
-    """The end-zone square may hold only the last stretch of the goal's own edge."""
-    half = opts["end_zone_size"] / 2
-    gx, gy = points[goal]
-    lo, hi = (gx - half, gy - half), (gx + half, gy + half)
-    # The goal's own edge first: its other end inside the zone is the likelier mistake.
-    for a, b in sorted(edges, key=lambda e: goal not in e):
-        if goal in (a, b):
-            other = b if a == goal else a
-            if _seg_distance(points[other], points[other], lo, hi) < opts["line_width"]:
-                raise MazeFormatError(
-                    f"{where}: the end zone at goal '{goal}' ({opts['end_zone_size']:g} cm square) "
-                    f"reaches point '{other}'; lengthen edge {a}-{b} or shrink 'end_zone_size'"
-                )
-        elif _seg_distance(points[a], points[b], lo, hi) < opts["line_width"]:
-            raise MazeFormatError(
-                f"{where}: edge {a}-{b} runs through or next to the end zone at goal '{goal}'"
-            )
-
-
-def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
-    """Validate a parsed v1 maze table and build the :class:`Maze` (SI units)."""
-    where = source
-    unknown = sorted(set(data) - set(REQUIRED_KEYS) - set(OPTIONAL_KEYS) - {"description"})
-    if unknown:
-        raise MazeFormatError(f"{where}: unknown key(s): {', '.join(unknown)}")
-    missing = [k for k in REQUIRED_KEYS if k not in data]
-    if missing:
-        raise MazeFormatError(f"{where}: missing required key(s): {', '.join(missing)}")
-
-    name = data["name"]
-    if not isinstance(name, str) or not name:
-        raise MazeFormatError(f"{where}: 'name' must be a non-empty string")
-    description = data.get("description", "")
-    if not isinstance(description, str):
-        raise MazeFormatError(f"{where}: 'description' must be a string")
+def _options(data: dict[str, Any], where: str) -> dict[str, float]:
     opts: dict[str, float] = {}
-    for key, (default, lo, hi) in OPTIONAL_KEYS.items():
+    for key, (default, lo, hi, lo_open) in OPTIONAL_KEYS.items():
         value = _number(data, key, where) if key in data else default
-        if value <= lo or (hi is not None and value > hi):
-            bound = f"> {lo:g}" + (f" and <= {hi:g}" if hi is not None else "")
-            raise MazeFormatError(f"{where}: '{key}' must be {bound}, got {value:g}")
+        if (value <= lo if lo_open else value < lo) or value > hi:
+            low = f"> {lo:g}" if lo_open else f">= {lo:g}"
+            raise MazeFormatError(f"{where}: '{key}' must be {low} and <= {hi:g}, got {value:g}")
         opts[key] = value
     if opts["tape_reflectance"] >= opts["floor_reflectance"]:
         raise MazeFormatError(f"{where}: 'tape_reflectance' must be below 'floor_reflectance'")
+    return opts
 
+
+def _points(data: dict[str, Any], scale: float, where: str) -> dict[str, Point]:
     raw_points = data["points"]
     if not isinstance(raw_points, dict) or not raw_points:
         raise MazeFormatError(f"{where}: [points] must be a table of name = [x, y]")
-    points: dict[str, tuple[float, float]] = {}
+    if len(raw_points) > MAX_POINTS:
+        raise MazeFormatError(f"{where}: {len(raw_points)} points, more than {MAX_POINTS}")
+    points: dict[str, Point] = {}
     for pname, xy in raw_points.items():
         if (
             not isinstance(xy, list)
@@ -117,13 +101,27 @@ def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
             or any(isinstance(v, bool) or not isinstance(v, int | float) for v in xy)
         ):
             raise MazeFormatError(f"{where}: point '{pname}' must be [x, y] numbers, got {xy!r}")
-        points[pname] = (float(xy[0]) * opts["scale"], float(xy[1]) * opts["scale"])
-    seen_xy: dict[tuple[float, float], str] = {}
+        try:
+            x, y = float(xy[0]) * scale, float(xy[1]) * scale
+        except OverflowError:
+            raise MazeFormatError(
+                f"{where}: point '{pname}' has a far too large coordinate"
+            ) from None
+        if not (abs(x) <= MAX_COORD_CM and abs(y) <= MAX_COORD_CM):  # NaN fails this too
+            raise MazeFormatError(
+                f"{where}: point '{pname}' = {xy!r}: coordinates must be finite and within "
+                f"{MAX_COORD_CM / 100:g} m of the origin (after scale)"
+            )
+        points[pname] = (x, y)
+    seen_xy: dict[Point, str] = {}
     for pname, xy in points.items():
         if xy in seen_xy:
             raise MazeFormatError(f"{where}: points '{seen_xy[xy]}' and '{pname}' coincide")
         seen_xy[xy] = pname
+    return points
 
+
+def _edges(data: dict[str, Any], points: dict[str, Point], where: str) -> list[tuple[str, str]]:
     raw_edges = data["edges"]
     if not isinstance(raw_edges, list) or not raw_edges:
         raise MazeFormatError(f"{where}: 'edges' must be a non-empty array of [a, b] pairs")
@@ -149,32 +147,69 @@ def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
                 f"({a}=({xa:g}, {ya:g}) cm, {b}=({xb:g}, {yb:g}) cm); v1 mazes have right angles"
             )
         edges.append((a, b))
+    return edges
 
-    # Geometry: edges may meet only at a shared end point; tapes must not merge.
-    clearance_cm = 2.0 * opts["line_width"]
-    for i, (a, b) in enumerate(edges):
-        for p, xy in points.items():
-            if p not in (a, b) and _on_segment(xy, points[a], points[b]):
-                raise MazeFormatError(
-                    f"{where}: point '{p}' lies on edge {a}-{b} but does not end it"
-                )
-        for c, d in edges[i + 1 :]:
-            shared = {a, b} & {c, d}
-            dist = _seg_distance(points[a], points[b], points[c], points[d])
-            if shared:
-                continue  # they meet at their shared point; direction rule below
-            if dist <= _EPS_CM:
-                raise MazeFormatError(f"{where}: edges {a}-{b} and {c}-{d} cross or touch")
-            if dist < clearance_cm:
-                raise MazeFormatError(
-                    f"{where}: edges {a}-{b} and {c}-{d} are {dist:.2f} cm apart, closer than "
-                    f"twice the line width ({clearance_cm:.2f} cm): their tapes would merge"
-                )
 
-    adjacency: dict[str, list[str]] = {p: [] for p in points}
-    for a, b in edges:
-        adjacency[a].append(b)
-        adjacency[b].append(a)
+def _box(a: Point, b: Point, grow: float) -> tuple[float, float, float, float]:
+    return (
+        min(a[0], b[0]) - grow,
+        min(a[1], b[1]) - grow,
+        max(a[0], b[0]) + grow,
+        max(a[1], b[1]) + grow,
+    )
+
+
+def _check_geometry(
+    where: str, points: dict[str, Point], edges: list[tuple[str, str]], clearance_cm: float
+) -> None:
+    """Edges meet only at a shared end point; a point lies on no edge it does not end;
+    tapes stay ``clearance_cm`` apart. The first violation in file order is reported."""
+    names = list(points)
+    ends = [(points[a], points[b]) for a, b in edges]
+    cell = max(4.0 * clearance_cm, 10.0)
+    grid = SpatialGrid(cell)
+    for i, (pa, pb) in enumerate(ends):
+        grid.add_box(i, *_box(pa, pb, clearance_cm / 2))
+    on_edge: list[tuple[int, int]] = []  # (edge, point index)
+    point_grid = SpatialGrid(cell)
+    for k, name in enumerate(names):
+        x, y = points[name]
+        point_grid.add_box(k, x, y, x, y)
+    for i, ((a, b), (pa, pb)) in enumerate(zip(edges, ends)):
+        for k in point_grid.near_box(*_box(pa, pb, _EPS_CM)):
+            if (
+                names[k] not in (a, b)
+                and _seg_distance(points[names[k]], points[names[k]], pa, pb) <= _EPS_CM
+            ):
+                on_edge.append((i, k))
+    if on_edge:
+        i, k = min(on_edge)
+        a, b = edges[i]
+        raise MazeFormatError(
+            f"{where}: point '{names[k]}' lies on edge {a}-{b} but does not end it"
+        )
+    bad: list[tuple[int, int, float]] = []
+    for i, j in grid.pairs():
+        (a, b), (c, d) = edges[i], edges[j]
+        if {a, b} & {c, d}:
+            continue  # they meet at their shared point; direction rule below
+        dist = _seg_distance(ends[i][0], ends[i][1], ends[j][0], ends[j][1])
+        if dist < clearance_cm:
+            bad.append((i, j, dist))
+    if bad:
+        i, j, dist = min(bad)
+        (a, b), (c, d) = edges[i], edges[j]
+        if dist <= _EPS_CM:
+            raise MazeFormatError(f"{where}: edges {a}-{b} and {c}-{d} cross or touch")
+        raise MazeFormatError(
+            f"{where}: edges {a}-{b} and {c}-{d} are {dist:.2f} cm apart, closer than "
+            f"twice the line width ({clearance_cm:.2f} cm): their tapes would merge"
+        )
+
+
+def _check_directions(
+    where: str, points: dict[str, Point], adjacency: dict[str, list[str]]
+) -> None:
     for p, nbrs in adjacency.items():
         x, y = points[p]
         dirs: dict[int, str] = {}
@@ -192,6 +227,10 @@ def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
                 "(merge the edges, or add a branch)"
             )
 
+
+def _check_start_goal(
+    where: str, data: dict[str, Any], points: dict[str, Point], adjacency: dict[str, list[str]]
+) -> None:
     for role in ("start", "goal"):
         p = data[role]
         if not isinstance(p, str) or p not in points:
@@ -203,7 +242,6 @@ def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
             )
     if data["start"] == data["goal"]:
         raise MazeFormatError(f"{where}: start and goal are the same point")
-
     reached = {data["start"]}
     queue = deque([data["start"]])
     while queue:
@@ -213,11 +251,102 @@ def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
                 queue.append(n)
     unreached = [p for p in points if p not in reached]
     if unreached:
+        shown = ", ".join(unreached[:10]) + (
+            f" and {len(unreached) - 10} more" if len(unreached) > 10 else ""
+        )
+        raise MazeFormatError(f"{where}: point(s) not connected to the start: {shown}")
+
+
+def _check_end_zone(
+    where: str,
+    points: dict[str, Point],
+    edges: list[tuple[str, str]],
+    goal: str,
+    opts: dict[str, float],
+) -> None:
+    """The end-zone square may hold only the last stretch of the goal's own edge."""
+    half = opts["end_zone_size"] / 2
+    gx, gy = points[goal]
+    lo, hi = (gx - half, gy - half), (gx + half, gy + half)
+    width = opts["line_width"]
+    # The goal's own edge first: its other end inside the zone is the likelier mistake.
+    for a, b in edges:
+        if goal in (a, b):
+            other = b if a == goal else a
+            if _seg_distance(points[other], points[other], lo, hi) < width:
+                raise MazeFormatError(
+                    f"{where}: the end zone at goal '{goal}' ({opts['end_zone_size']:g} cm square) "
+                    f"reaches point '{other}'; lengthen edge {a}-{b} or shrink 'end_zone_size'"
+                )
+    for a, b in edges:
+        if goal not in (a, b) and _seg_distance(points[a], points[b], lo, hi) < width:
+            raise MazeFormatError(
+                f"{where}: edge {a}-{b} runs through or next to the end zone at goal '{goal}'"
+            )
+
+
+def _check_lengths(where: str, points: dict[str, Point], edges: list[tuple[str, str]]) -> None:
+    """Edges at least MIN_EDGE_CM, any two points at least MIN_SEPARATION_CM apart."""
+    for a, b in edges:
+        (xa, ya), (xb, yb) = points[a], points[b]
+        length = math.hypot(xb - xa, yb - ya)
+        if length < MIN_EDGE_CM - _EPS_CM:
+            raise MazeFormatError(
+                f"{where}: edge {a}-{b} is {length:.1f} cm long; the shortest edge the robot "
+                f"maps is {MIN_EDGE_CM:g} cm (closer points merge in its map)"
+            )
+    names = list(points)
+    grid = SpatialGrid(MIN_SEPARATION_CM)
+    for k, name in enumerate(names):
+        x, y = points[name]
+        grid.add_box(k, x, y, x, y)
+    close: list[tuple[int, int, float]] = []
+    sep = MIN_SEPARATION_CM - _EPS_CM
+    for k, name in enumerate(names):
+        x, y = points[name]
+        for m in grid.near_box(x - sep, y - sep, x + sep, y + sep):
+            if m > k:
+                d = math.hypot(points[names[m]][0] - x, points[names[m]][1] - y)
+                if d < sep:
+                    close.append((k, m, d))
+    if close:
+        k, m, d = min(close)
         raise MazeFormatError(
-            f"{where}: point(s) not connected to the start: {', '.join(unreached)}"
+            f"{where}: points '{names[k]}' and '{names[m]}' are {d:.1f} cm apart; any two points "
+            f"must be at least {MIN_SEPARATION_CM:g} cm apart (the robot tells points apart by "
+            "where they are)"
         )
 
+
+def maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> Maze:
+    """Validate a parsed v1 maze table and build the :class:`Maze` (SI units)."""
+    where = source
+    if not isinstance(data, dict):
+        raise MazeFormatError(f"{where}: a maze is a TOML table, got {type(data).__name__}")
+    unknown = sorted(set(data) - set(REQUIRED_KEYS) - set(OPTIONAL_KEYS) - {"description"})
+    if unknown:
+        raise MazeFormatError(f"{where}: unknown key(s): {', '.join(unknown)}")
+    missing = [k for k in REQUIRED_KEYS if k not in data]
+    if missing:
+        raise MazeFormatError(f"{where}: missing required key(s): {', '.join(missing)}")
+    name = data["name"]
+    if not isinstance(name, str) or not name:
+        raise MazeFormatError(f"{where}: 'name' must be a non-empty string")
+    description = data.get("description", "")
+    if not isinstance(description, str):
+        raise MazeFormatError(f"{where}: 'description' must be a string")
+    opts = _options(data, where)
+    points = _points(data, opts["scale"], where)
+    edges = _edges(data, points, where)
+    _check_geometry(where, points, edges, 2.0 * opts["line_width"])
+    adjacency: dict[str, list[str]] = {p: [] for p in points}
+    for a, b in edges:
+        adjacency[a].append(b)
+        adjacency[b].append(a)
+    _check_directions(where, points, adjacency)
+    _check_start_goal(where, data, points, adjacency)
     _check_end_zone(where, points, edges, data["goal"], opts)
+    _check_lengths(where, points, edges)
 
     cm = 0.01
     return Maze(
