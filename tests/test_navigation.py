@@ -14,7 +14,7 @@ from linefollow_sim.controller.navigation import (
     arrival,
 )
 from linefollow_sim.controller.preference import PreferenceNavigator, reduce_direction
-from linefollow_sim.controller.vocab import OUTSIDE_CLASS
+from linefollow_sim.controller.vocab import GOAL_NOT_FOUND, OUTSIDE_CLASS
 
 L, S, R, B = "left", "straight", "right", "back"
 BACK_WAY = B
@@ -91,10 +91,11 @@ def test_a_junction_that_leads_nowhere_pops_its_level():
     assert nav.array == [6, 0]  # J's level was cleared for the next junction at depth 2
 
 
-def test_back_below_the_start_is_outside_the_class():
+def test_back_below_the_start_is_no_goal_found():
+    """Every branch explored back to the start, no end zone on the way."""
     nav = PreferenceNavigator("left")
     nav.choose(frozenset(), _at(0))
-    assert nav.failure == OUTSIDE_CLASS
+    assert nav.failure == GOAL_NOT_FOUND
 
 
 def _seg(length_m: float) -> Arrival:

@@ -285,6 +285,12 @@ class MappingNavigator(Navigator):
         path, _ = nearest(self.graph(), n, self.incomplete())
         if not path:
             self.finished = True
+            if self.goal is None:
+                # Every way of every point explored, and no end zone among them: there is
+                # nothing to plan to, and no fast run to start.
+                self.failure = GOAL_NOT_FOUND
+                self.failure_reason = "mapped every way of every point and found no end zone"
+                return STOP_HERE
             if self.p.return_to_start == "drive" and n != 0:
                 self.returning = True
                 home, _ = dijkstra(self.graph(), n, 0)

@@ -25,6 +25,7 @@ from collections import namedtuple
 from linefollow_sim.controller.directions import NORTH, UNIT, absolute
 from linefollow_sim.controller.vocab import (
     BACK,
+    GOAL_NOT_FOUND,
     LEFT,
     LOST,
     OUTSIDE_CLASS,
@@ -111,6 +112,10 @@ class LoopGuard:
     def turned(self, way: str) -> None:
         self.direction = absolute(self.direction, way)
 
+    def at_start(self) -> bool:
+        """Back where the robot started (the start point, by the same bookkeeping)."""
+        return self.x_m**2 + self.y_m**2 < self.tolerance_m**2
+
     def repeated(self) -> bool:
         """This point was reached before, in this heading (and remember it)."""
         x0, y0, d0 = self.x_m, self.y_m, self.direction
@@ -167,7 +172,11 @@ class HandRuleNavigator(Navigator):
             way = single_way(ways)
             guard.turned(way)
             return way
-        if guard.repeated():
+        if not ways and guard.at_start():
+            # The start is a dead end: the hand has been all round what it can reach.
+            self.failure = GOAL_NOT_FOUND
+            self.failure_reason = "back at the start: the hand explored all it reaches, no end zone"
+        elif guard.repeated():
             self.failure = OUTSIDE_CLASS
             self.failure_reason = "the same point was reached again in the same heading (a loop)"
         choice = BACK

@@ -20,6 +20,7 @@ Corners (a single way out) are not junctions: they are followed and not counted.
 from linefollow_sim.controller.navigation import Arrival, LoopGuard, Navigator, single_way
 from linefollow_sim.controller.vocab import (
     BACK,
+    GOAL_NOT_FOUND,
     LEFT,
     LOST,
     OUTSIDE_CLASS,
@@ -67,8 +68,8 @@ class PreferenceNavigator(Navigator):
         """The reduced array up to the current counter: the path, 1-based values."""
         return [reduce_direction(v) for v in self.array[: self.counter]]
 
-    def _fail(self, reason: str) -> str:
-        self.failure = OUTSIDE_CLASS
+    def _fail(self, reason: str, status: str = OUTSIDE_CLASS) -> str:
+        self.failure = status
         self.failure_reason = reason
         return BACK
 
@@ -84,7 +85,10 @@ class PreferenceNavigator(Navigator):
             self.counter -= 1
             self.log.append((self.counter, BACK))
             if self.counter < 0:
-                return self._fail("turned round below the first junction: back at the start")
+                return self._fail(
+                    "explored every branch back to the start and found no end zone",
+                    GOAL_NOT_FOUND,
+                )
             return BACK
         if len(ways) == 1:  # a corner
             way = single_way(ways)
@@ -108,7 +112,10 @@ class PreferenceNavigator(Navigator):
             self.array[level] = 0
             self.counter -= 2
             if self.counter < 0:
-                return self._fail("the first junction leads nowhere: back at the start")
+                return self._fail(
+                    "every way of the first junction leads nowhere: no end zone found",
+                    GOAL_NOT_FOUND,
+                )
         self.log.append((self.counter, choice))
         return choice
 

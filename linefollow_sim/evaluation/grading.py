@@ -13,7 +13,12 @@ Junctions (points of the maze: corners, T and cross junctions, dead ends):
 - an event and a visit of the same point within ``time_window_s`` pair up; a visit with no
   event is *missed*, an event with no visit is *false*; a paired event whose ways out
   differ from the true ones (relative to the true arrival heading) is *wrong_type*;
-- an end-zone event is graded apart: the distance of its claimed centre from the goal.
+- an end-zone event is graded apart: it is the goal when its claimed point lies in the
+  end-zone square (or within half the match radius of it; the firmware knows the rules'
+  zone size, not this maze's); ``centre_error_cm`` is its distance from the zone's centre;
+- a visit left unpaired beside a paired event of the same point within the time window
+  is the same pass seen twice (a robot turning round at a dead end leaves and re-enters
+  the visit radius), not a missed junction.
 """
 
 from __future__ import annotations
@@ -37,6 +42,7 @@ class GradingParams:
     visit_radius_m: float = 0.04
     match_radius_m: float = 0.06
     time_window_s: float = 2.5
+    map_tolerance_m: float = 0.06  # a map point farther from its maze point is wrong
 
     @classmethod
     def for_robot(cls, sensor_offset_m: float, line_width_m: float) -> GradingParams:
@@ -106,7 +112,7 @@ def grade_junctions(
             # The end zone: not a junction; graded by where its centre was put.
             gx, gy = maze.points[maze.goal]
             err = math.hypot(gx - cx, gy - cy)
-            ok = err <= p.match_radius_m
+            ok = maze.end_zone_distance_m(cx, cy) <= p.match_radius_m / 2
             row = {
                 "point": maze.goal if ok else None,
                 "verdict": "goal" if ok else "false",
@@ -128,6 +134,15 @@ def grade_junctions(
         row["t_s"] = te
         row["stage"] = ev.stage
         events.append(row)
+    # A visit beside a paired event of the same point, close in time, is the same pass.
+    for i, (vn, tv) in enumerate(visits):
+        if not used[i] and any(
+            e["point"] == vn
+            and e["verdict"] in ("ok", "wrong_type")
+            and abs(e["t_s"] - tv) <= p.time_window_s
+            for e in events
+        ):
+            used[i] = True
     out: dict = {"events": events}
     for st in stages:
         t0, t1 = st.start_s, st.start_s + st.sim_time_s + 1e-9

@@ -23,8 +23,13 @@ def to_maze_frame(maze: Maze, x_m: float, y_m: float) -> tuple[float, float]:
     return sx + x_m * c - y_m * s, sy + x_m * s + y_m * c
 
 
-def grade_map(maze: Maze, mapping: dict, grading: dict) -> dict:
-    """truth: matches, max_point_error_cm, map_correct, path_optimal (and why not)."""
+def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.06) -> dict:
+    """truth: matches, max_point_error_cm, map_correct, path_optimal (and why not).
+
+    ``map_correct``: every maze point is one map point and every map point one maze point,
+    the edges are the maze's, and every map point lies within ``tolerance_m`` of its maze
+    point (the goal: of the end-zone square), in the maze's frame.
+    """
     events = [e for e in grading["events"] if e["stage"] in ("explore", "return")]
     points = mapping["point"]
     seen: dict[int, set[str | None]] = {0: {maze.start}}
@@ -43,11 +48,20 @@ def grade_map(maze: Maze, mapping: dict, grading: dict) -> dict:
     if len(set(named)) != len(named):
         problems.append("two map points are one maze point")
     errors = []
+    misplaced = []
     for pid, name in matches.items():
         if name is not None:
             x, y = to_maze_frame(maze, *mapping["coordinate"][pid])
             px, py = maze.points[name]
             errors.append(math.hypot(x - px, y - py))
+            off = maze.end_zone_distance_m(x, y) if name == maze.goal else errors[-1]
+            if off > tolerance_m:
+                misplaced.append(f"{name} {off * 100:.1f} cm")
+    if misplaced:
+        problems.append(
+            f"map points farther than {tolerance_m * 100:g} cm from the maze's: "
+            + ", ".join(misplaced[:8])
+        )
     map_edges = set()
     for a, b in zip(points, points[1:]):
         if a != b:

@@ -66,6 +66,7 @@ def _stage_report(result: RunResult, name: str) -> dict[str, Any] | None:
         "sim_time_s": round(st.sim_time_s, 6),
         "distance_cm": _cm(st.distance_m),
         "goal_reached": st.goal_reached,
+        "stopped_in_end_zone": st.stopped_in_end_zone,
     }
 
 
@@ -113,7 +114,8 @@ def build_report(result: RunResult) -> dict[str, Any]:
     explore = _stage_report(result, "explore") or {
         "sim_time_s": round(result.sim_time_s, 6),
         "distance_cm": _cm(result.distance_m),
-        "goal_reached": False,
+        "goal_reached": result.goal_reached,
+        "stopped_in_end_zone": False,
     }
     explore.update(
         {
@@ -161,7 +163,7 @@ def build_report(result: RunResult) -> dict[str, Any]:
         report["map"] = map_in_maze_frame(maze, nav)
         report["plan"] = _plan_report(nav.get("plan") or {})
         report["mapping"] = {k: v for k, v in nav.items() if k != "plan"}
-        report["truth"] = grade_map(maze, nav, grading)
+        report["truth"] = grade_map(maze, nav, grading, GradingParams().map_tolerance_m)
     cal = mission.distance if mission is not None else DistanceCalibration()
     truths = segment_truth(maze, record.segments, grading)
     report["segments"] = segment_report(record, truths, cal)

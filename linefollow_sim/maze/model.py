@@ -106,11 +106,23 @@ class Maze:
             max(max(ys), gy + half) + margin_m,
         )
 
-    def in_end_zone(self, x_m: float, y_m: float) -> bool:
-        """True when world point (x, y) lies inside the end-zone square."""
+    def end_zone_box_m(self) -> tuple[float, float, float, float]:
+        """(x_min, y_min, x_max, y_max) of the end-zone square."""
         gx, gy = self.points[self.goal]
         half = self.end_zone_size_m / 2
-        return abs(x_m - gx) <= half and abs(y_m - gy) <= half
+        return gx - half, gy - half, gx + half, gy + half
+
+    def in_end_zone(self, x_m: float, y_m: float) -> bool:
+        """True when world point (x, y) lies inside the end-zone square."""
+        x0, y0, x1, y1 = self.end_zone_box_m()
+        return x0 <= x_m <= x1 and y0 <= y_m <= y1
+
+    def end_zone_distance_m(self, x_m: float, y_m: float) -> float:
+        """How far world point (x, y) lies outside the end-zone square (0 inside)."""
+        x0, y0, x1, y1 = self.end_zone_box_m()
+        dx = max(x0 - x_m, 0.0, x_m - x1)
+        dy = max(y0 - y_m, 0.0, y_m - y1)
+        return math.hypot(dx, dy)
 
     def graph(self) -> nx.Graph:
         """The true maze as a weighted graph (edge attribute ``length_m``)."""

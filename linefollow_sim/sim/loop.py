@@ -54,7 +54,8 @@ class StageResult:
     start_s: float
     sim_time_s: float
     distance_m: float  # true path length of the axle midpoint during the stage
-    goal_reached: bool  # the firmware stopped with the true axle midpoint in the end zone
+    goal_reached: bool  # the true axle midpoint entered the end zone during the stage
+    stopped_in_end_zone: bool  # the firmware ended the stage with the axle in the end zone
     finished: bool  # the firmware ended the stage itself (not a failure, not the clock)
 
 
@@ -65,7 +66,7 @@ class RunResult:
     spec: RunSpec
     status: str  # ok | lost | timeout | wrong_stop | outside_class | firmware_error | ...
     reason: str
-    goal_reached: bool  # the exploration found the goal: the true robot entered the end zone
+    goal_reached: bool  # before the fast run, the true robot entered the end zone
     sim_time_s: float
     wall_time_s: float
     steps: int
@@ -136,7 +137,11 @@ def simulate(spec: RunSpec, floor: Floor | None = None) -> RunResult:
     steps = 0
     button = False
     placed = False  # put back on the start: the next stage's name comes with the next tick
-    goal_found = False  # the true robot entered the end zone while exploring
+    placed_once = False
+    goal_found = False  # the true robot entered the end zone before the fast run
+    entered = False  # ... during the current stage
+    zone = maze.end_zone_box_m()
+    zx0, zy0, zx1, zy1 = zone
     ended = False  # the firmware ended the run itself (not the clock, the floor or an error)
     world_advance = world.advance
     read_ir = world.ir.read
@@ -181,16 +186,21 @@ def simulate(spec: RunSpec, floor: Floor | None = None) -> RunResult:
         if placed:
             placed = False
             stage_name = now_stage if has_stage else FAST
+        if not entered and zx0 <= x <= zx1 and zy0 <= y <= zy1:
+            entered = True
+            if not placed_once:
+                goal_found = True
         if running and now_stage != stage_name:
             # The firmware moved on by itself (e.g. mapping done, it drives back).
             stages.append(
-                StageResult(stage_name, stage_t0, t - stage_t0, distance - stage_d0, False, True)
+                StageResult(
+                    stage_name, stage_t0, t - stage_t0, distance - stage_d0, entered, False, True
+                )
             )
             stage_name, stage_t0, stage_d0 = now_stage, t, distance
+            entered = False
             log.mark(t, f"{stage_name} stage")
         if tick % ticks_per_log == 0 or not running:
-            if stage_name == EXPLORE and not goal_found:
-                goal_found = maze.in_end_zone(x, y)
             log.record(
                 t,
                 (x, y, heading),
@@ -210,6 +220,7 @@ def simulate(spec: RunSpec, floor: Floor | None = None) -> RunResult:
                     stage_t0,
                     t - stage_t0,
                     distance - stage_d0,
+                    entered,
                     finished and maze.in_end_zone(x, y),
                     finished,
                 )
@@ -221,7 +232,8 @@ def simulate(spec: RunSpec, floor: Floor | None = None) -> RunResult:
             world.place(start_pose)
             px, py, _ = start_pose
             stage_name, stage_t0, stage_d0 = FAST, t, distance
-            placed = True
+            entered = False
+            placed = placed_once = True
             log.mark(t, "placed on the start")
             button = True
         elif not (x_lo - margin < x < x_hi + margin and y_lo - margin < y < y_hi + margin):
@@ -251,7 +263,7 @@ def simulate(spec: RunSpec, floor: Floor | None = None) -> RunResult:
         last = stages[-1]
         if not last.finished:  # it stopped because it failed, and says why
             status, reason = str(fw_status), str(getattr(controller, "reason", ""))
-        elif last.goal_reached:
+        elif last.stopped_in_end_zone:
             status, reason = OK, ""
         else:
             status, reason = WRONG_STOP, f"the {last.name} stage stopped outside the end zone"

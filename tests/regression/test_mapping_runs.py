@@ -50,11 +50,13 @@ def _map_maze(maze, follower: str, seed: int, **params) -> dict:
     return report_builtin(maze, seed, follower=follower, mapping=MappingParams(**params))
 
 
-@pytest.mark.parametrize("maze_name", ["paper_fig2", "tree_goal_deep", "small_loop"])
-def test_return_drive_brings_the_robot_back_and_the_fast_run_still_solves(maze_name):
+@pytest.mark.parametrize("seed", [0, 1])
+@pytest.mark.parametrize("maze_name", ["paper_fig2", "tree_goal_deep", "small_loop", "corners"])
+def test_return_drive_brings_the_robot_back_and_the_fast_run_still_solves(maze_name, seed):
     maze = load_maze(MAZES / f"{maze_name}.toml")
-    report = _map_maze(maze, "pid", 0, return_to_start="drive")
+    report = _map_maze(maze, "pid", seed, return_to_start="drive")
     assert report["status"] == "ok", report["reason"]
+    assert report["goal_reached"]  # the exploration (or the drive back) entered the zone
     assert "return" in report and report["return"]["distance_cm"] > 0
     assert report["fast_run"]["goal_reached"] and report["truth"]["path_optimal"]
 

@@ -111,11 +111,11 @@ def decide(m, t: float, ways: frozenset, ahead_m: float, goal: bool = False) -> 
         # The navigator's plan disagrees with what the robot sees (a misread junction, or
         # a wrong map): the robot cannot go on honestly.
         m.fail(f"the navigator chose {choice}, but the robot sees {sorted(ways)}")
+    elif nav.failure:
+        m.fail(nav.failure_reason, nav.failure)
     elif choice == STOP_HERE and not goal:
         m.status = EXPLORED if m.stage == EXPLORE else FINISHED
         m.go("done")
-    elif nav.failure:
-        m.fail(nav.failure_reason, nav.failure)
     elif (
         m.stage == EXPLORE
         and not getattr(nav, "handles_loops", False)
