@@ -1,14 +1,22 @@
-"""Many runs: every maze x seed x parameter combination, on a process pool or Dask.
+"""Many runs: every maze x seed x parameter combination, on worker processes or Dask.
 
 A job is one ``run`` (the built-in mapping by default, or the firmware and files the
 batch names) with parameter overrides given as dotted keys: ``robot.motor.speed_mismatch``
 (RobotParams), ``controller.follower`` (MissionParams), ``mapping.objective``
-(MappingParams), ``sim.max_time_s`` (SimParams). Each finished job is written at once to
-``DIR/runs/<job id>.json``, so an interrupted batch loses nothing and ``resume`` runs only
-what is missing (or crashed). A run that fails, raises or whose worker dies is a row with
-its error, never a lost batch. The summary (``summary.csv``, ``summary.json``) and the
-aggregate table (success rate per maze and per parameter value) are rebuilt from the run
-files.
+(MappingParams), ``sim.max_time_s`` (SimParams).
+
+- Every job is built and checked before any runs: a bad key or value, a firmware that
+  does not load, a maze that does not validate is an exit 2 naming it, not a row per job.
+  Values are stored as the parameter holds them (``0`` and ``0.0`` of a float are one
+  value); a job listed twice runs once.
+- Jobs run in worker processes, even with one worker: a job that kills its process (a
+  native crash) becomes its own row ("worker process died"), the batch goes on. A worker
+  rasterises each maze once and keeps the floor for the jobs that follow on it.
+- Each finished job is written at once to ``DIR/runs/<job id>.json`` (its row) and, with
+  ``keep_reports``, ``DIR/reports/<job id>.json``; an interrupted batch loses nothing and
+  ``resume`` runs only what is missing (or crashed). The summary (``summary.csv``,
+  ``summary.json``) and the aggregate table (success rate per maze and per parameter
+  value) are rebuilt from the run files, after every batch and after an interruption.
 """
 
 from __future__ import annotations
@@ -24,12 +32,13 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from linefollow_sim.errors import ParamsError
+from linefollow_sim.errors import InputError, ParamsError
 from linefollow_sim.options import OVERRIDE_ROOTS, RunOptions
 
 SUMMARY_FIELDS = (
     "job",
     "maze",
+    "maze_name",
     "seed",
     "params",
     "status",
@@ -37,6 +46,9 @@ SUMMARY_FIELDS = (
     "error",
     "explore_time_s",
     "fast_time_s",
+    "explore_distance_cm",
+    "fast_distance_cm",
+    "points_mapped",
     "map_correct",
     "path_optimal",
     "max_point_error_cm",
@@ -98,19 +110,42 @@ def parse_value(text: str) -> Any:
 
 
 def parse_sets(items: Iterable[str]) -> list[tuple[str, list[Any]]]:
-    """``key=v1,v2`` items into (key, values); keys must start robot., controller. or mapping."""
-    out = []
+    """``key=v1,v2`` items into (key, values); keys start robot., controller., mapping.
+    or sim.; a key given twice is an error."""
+    out: list[tuple[str, list[Any]]] = []
     for item in items:
         key, sep, values = item.partition("=")
         key = key.strip()
         if not sep or not values:
             raise ParamsError(f"--set {item!r}: expected key=value[,value...]")
-        if key.split(".")[0] not in OVERRIDE_ROOTS:
+        if key.split(".")[0] not in OVERRIDE_ROOTS or "." not in key:
             raise ParamsError(
                 f"--set {key!r}: keys start with {', '.join(r + '.' for r in OVERRIDE_ROOTS)}"
             )
+        if any(k == key for k, _ in out):
+            raise ParamsError(f"--set {key!r} is given twice; list all its values in one --set")
         out.append((key, [parse_value(v) for v in values.split(",")]))
     return out
+
+
+def _canonical(key: str, value: Any) -> Any:
+    """The value as the parameter holds it (``0`` for a float field is ``0.0``); a bad key
+    or value is a ParamsError naming it."""
+    from linefollow_sim.controller.mission import MissionParams
+    from linefollow_sim.robot.params import RobotParams
+    from linefollow_sim.spec import SimParams
+    from linefollow_sim.toml_params import replace_path
+
+    head, _, rest = key.partition(".")
+    root: Any = {"robot": RobotParams, "sim": SimParams}.get(head, MissionParams)()
+    path = key if head == "mapping" else rest
+    try:
+        changed = replace_path(root, path, value)
+    except ParamsError as exc:
+        raise ParamsError(f"--set {key}={value!r}: {exc}") from None
+    for part in path.split("."):
+        changed = getattr(changed, part)
+    return changed
 
 
 def make_jobs(
@@ -119,35 +154,93 @@ def make_jobs(
     sets: list[tuple[str, list[Any]]],
     base: RunOptions | None = None,
 ) -> list[Job]:
-    """The full product of mazes, seeds 0..seeds-1 and every --set combination."""
+    """The product of mazes, seeds 0..seeds-1 and every --set combination, each job once,
+    values as the parameters hold them."""
     base = base or RunOptions(maze=Path("."))
     keys = [k for k, _ in sets]
-    combos = list(itertools.product(*(v for _, v in sets))) or [()]
-    return [
-        Job(replace(base, maze=Path(maze), seed=seed, overrides=tuple(zip(keys, combo))))
-        for maze in mazes
-        for combo in combos
-        for seed in range(seeds)
-    ]
+    values = []
+    for key, vals in sets:
+        canonical: list[Any] = []
+        for v in vals:
+            c = _canonical(key, v)
+            if c not in canonical:
+                canonical.append(c)
+        values.append(canonical)
+    combos = list(itertools.product(*values)) or [()]
+    jobs: list[Job] = []
+    seen: set[str] = set()
+    for maze in mazes:
+        for combo in combos:
+            for seed in range(seeds):
+                job = Job(
+                    replace(base, maze=Path(maze), seed=seed, overrides=tuple(zip(keys, combo)))
+                )
+                if job.ident not in seen:
+                    seen.add(job.ident)
+                    jobs.append(job)
+    return jobs
+
+
+def check_jobs(jobs: list[Job]) -> None:
+    """Build every job's spec before anything runs: the first bad one is a ParamsError."""
+    from linefollow_sim.maze import load_maze
+    from linefollow_sim.options import build_spec
+
+    mazes = {}
+    for job in jobs:
+        if job.maze not in mazes:
+            mazes[job.maze] = load_maze(job.maze)
+        try:
+            build_spec(replace(job.options, maze=mazes[job.maze]))
+        except InputError as exc:
+            raise type(exc)(f"batch job {job.maze} seed {job.seed}: {exc}") from None
 
 
 def expand_mazes(paths: list[Path]) -> list[Path]:
-    """Maze files, and the *.toml files of directories, sorted."""
+    """Maze files, and the *.toml files of directories, sorted; each file once."""
     out: list[Path] = []
     for p in paths:
         if p.is_dir():
-            out += sorted(p.glob("*.toml"))
+            found = sorted(p.glob("*.toml"))
         elif p.exists():
-            out.append(p)
+            found = [p]
         else:
             raise ParamsError(f"{p}: no such maze file or directory")
+        out += [f for f in found if f not in out]
     if not out:
         raise ParamsError("no maze files given")
     return out
 
 
-def run_job(job: Job) -> dict[str, Any]:
+class FloorCache:
+    """A worker's floors, one per maze (the raster and its blur are the costly part of a
+    short run's start): built on first use, kept for the jobs that follow."""
+
+    def __init__(self, size: int = 4) -> None:
+        self.size = size
+        self._floors: dict[tuple[str, float], Any] = {}
+
+    def floor(self, spec: Any) -> Any:
+        from linefollow_sim.floor import rasterise
+
+        key = (json.dumps(spec.maze.data, sort_keys=True), spec.sim.raster_resolution_m)
+        floor = self._floors.get(key)
+        if floor is None:
+            if len(self._floors) >= self.size:
+                self._floors.pop(next(iter(self._floors)))
+            floor = rasterise(
+                spec.maze, spec.sim.raster_resolution_m, max_mb=spec.sim.max_raster_mb
+            )
+            self._floors[key] = floor
+        return floor
+
+
+_WORKER_FLOORS: FloorCache | None = None  # this worker process's floors (see FloorCache)
+
+
+def run_job(job: Job, keep_report: bool = False) -> dict[str, Any]:
     """Run one job; always returns a summary row (errors included). Worker side."""
+    global _WORKER_FLOORS
     from linefollow_sim.evaluation.report import build_report
     from linefollow_sim.options import build_spec
     from linefollow_sim.sim.loop import simulate
@@ -161,20 +254,28 @@ def run_job(job: Job) -> dict[str, Any]:
     t0 = time.perf_counter()
     try:
         spec = build_spec(job.options)
-        row["maze"] = spec.maze.name
-        result = simulate(spec)
+        row["maze_name"] = spec.maze.name
+        if _WORKER_FLOORS is None:
+            _WORKER_FLOORS = FloorCache()
+        result = simulate(spec, floor=_WORKER_FLOORS.floor(spec))
         report = build_report(result)
         truth = report.get("truth") or {}
+        fast = report.get("fast_run") or {}
         row.update(
             status=report["status"],
             reason=report["reason"],
             error="",
             explore_time_s=report["explore"]["sim_time_s"],
-            fast_time_s=(report.get("fast_run") or {}).get("sim_time_s"),
+            fast_time_s=fast.get("sim_time_s"),
+            explore_distance_cm=report["explore"]["distance_cm"],
+            fast_distance_cm=fast.get("distance_cm"),
+            points_mapped=len((report.get("map") or {}).get("points", [])) or None,
             map_correct=truth.get("map_correct"),
             path_optimal=truth.get("path_optimal"),
             max_point_error_cm=truth.get("max_point_error_cm"),
         )
+        if keep_report:
+            row["report"] = report
     except Exception as exc:  # a failed run is a row, never a lost batch
         row.update(
             status="error",
@@ -186,10 +287,13 @@ def run_job(job: Job) -> dict[str, Any]:
     return row
 
 
-def _write_row(runs_dir: Path, row: dict[str, Any]) -> None:
+def _write_row(out: Path, row: dict[str, Any]) -> None:
     from linefollow_sim.evaluation.report import write_json
 
-    write_json(runs_dir / f"{row['job']}.json", row)
+    report = row.pop("report", None)
+    if report is not None:
+        write_json(out / "reports" / f"{row['job']}.json", report)
+    write_json(out / "runs" / f"{row['job']}.json", row)
 
 
 def _done_rows(runs_dir: Path) -> dict[str, dict[str, Any]]:
@@ -210,8 +314,10 @@ def run_batch(
     scheduler: str | None = None,
     resume: bool = False,
     progress: bool = True,
+    keep_reports: bool = False,
 ) -> list[dict[str, Any]]:
-    """Run ``jobs`` (skipping finished ones with ``resume``); write the summaries."""
+    """Run ``jobs`` (skipping finished ones with ``resume``); write the summaries, also
+    when interrupted (Ctrl-C then propagates)."""
     runs_dir = out / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
     done = _done_rows(runs_dir) if resume else {}
@@ -219,19 +325,18 @@ def run_batch(
     bar = _progress(len(jobs), len(jobs) - len(todo), progress)
 
     def finished(row: dict[str, Any]) -> None:
-        _write_row(runs_dir, row)
+        _write_row(out, row)
         bar(row)
 
-    if scheduler:
-        _run_dask(todo, scheduler, finished)
-    elif workers > 1:
-        _run_pool(todo, workers, finished)
-    else:
-        for job in todo:
-            finished(run_job(job))
-    rows_by_id = _done_rows(runs_dir)
-    rows = [rows_by_id[j.ident] for j in jobs if j.ident in rows_by_id]
-    write_summaries(out, rows)
+    try:
+        if scheduler:
+            _run_dask(todo, scheduler, finished, keep_reports)
+        else:
+            _run_pool(todo, workers, finished, keep_reports)
+    finally:
+        rows_by_id = _done_rows(runs_dir)
+        rows = [rows_by_id[j.ident] for j in jobs if j.ident in rows_by_id]
+        write_summaries(out, rows)
     return rows
 
 
@@ -245,7 +350,7 @@ def _progress(total: int, already: int, show: bool) -> Callable[[dict[str, Any]]
     bar = tqdm(total=total, initial=already, unit="run", dynamic_ncols=True)
 
     def update(row: dict[str, Any]) -> None:
-        bar.set_postfix_str(f"{row['maze']} seed {row['seed']}: {row['status']}")
+        bar.set_postfix_str(f"{Path(row['maze']).stem} seed {row['seed']}: {row['status']}")
         bar.update(1)
         if bar.n >= total:
             bar.close()
@@ -253,21 +358,45 @@ def _progress(total: int, already: int, show: bool) -> Callable[[dict[str, Any]]
     return update
 
 
-def _run_pool(jobs: list[Job], workers: int, finished: Callable[[dict[str, Any]], None]) -> None:
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+def _run_pool(
+    jobs: list[Job], workers: int, finished: Callable[[dict[str, Any]], None], keep: bool
+) -> None:
+    """Worker processes, at most ``workers`` jobs in flight. When a worker dies, the jobs
+    that were in flight are run again one at a time, each alone in a fresh process: the
+    one that kills its process gets the crash row, the others their results."""
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
     from concurrent.futures.process import BrokenProcessPool
 
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = {pool.submit(run_job, j): j for j in jobs}
-        for fut in as_completed(futures):
-            job = futures[fut]
+    pending = list(jobs)
+    suspects: list[Job] = []
+    while pending or suspects:
+        if suspects:
+            job = suspects.pop(0)
+            with ProcessPoolExecutor(max_workers=1) as alone:
+                try:
+                    finished(alone.submit(run_job, job, keep).result())
+                except BrokenProcessPool:
+                    finished(_crash_row(job, "worker process died (a native crash in this run)"))
+            continue
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            flying: dict[Any, Job] = {}
             try:
-                finished(fut.result())
-            except BrokenProcessPool as exc:  # a worker died: this job's row says so
-                finished(_crash_row(job, f"worker process died: {exc}"))
+                while pending or flying:
+                    while pending and len(flying) < workers:
+                        job = pending.pop(0)
+                        flying[pool.submit(run_job, job, keep)] = job
+                    done, _ = wait(flying, return_when=FIRST_COMPLETED)
+                    for fut in done:
+                        row = fut.result()  # BrokenProcessPool when a worker died
+                        del flying[fut]
+                        finished(row)
+            except BrokenProcessPool:
+                suspects = list(flying.values())
 
 
-def _run_dask(jobs: list[Job], address: str, finished: Callable[[dict[str, Any]], None]) -> None:
+def _run_dask(
+    jobs: list[Job], address: str, finished: Callable[[dict[str, Any]], None], keep: bool
+) -> None:
     try:
         from distributed import Client, as_completed
     except ImportError:
@@ -281,7 +410,7 @@ def _run_dask(jobs: list[Job], address: str, finished: Callable[[dict[str, Any]]
             f"--scheduler {address}: cannot reach the Dask scheduler ({exc})"
         ) from None
     with client:
-        futures = client.map(run_job, jobs, pure=False)
+        futures = client.map(run_job, jobs, keep_report=keep, pure=False)
         job_of = dict(zip(futures, jobs))
         for fut in as_completed(futures):
             try:
@@ -304,7 +433,7 @@ def _crash_row(job: Job, error: str) -> dict[str, Any]:
 
 
 def aggregate(rows: list[dict[str, Any]]) -> dict[str, dict[str, dict[str, float]]]:
-    """Success rate (status ok) per maze and per value of every parameter."""
+    """Success rate (status ok) per maze file and per value of every parameter."""
     groups: dict[str, dict[str, list[bool]]] = {"maze": {}}
     for row in rows:
         ok = row["status"] == "ok"

@@ -13,10 +13,13 @@ from typing import Any
 import cv2
 import numpy as np
 
+from linefollow_sim.errors import ParamsError
 from linefollow_sim.maze.model import Maze
 
 DEFAULT_RESOLUTION_M = 0.001  # 1 mm per pixel
 DEFAULT_MARGIN_M = 0.15  # floor beyond the maze, room for the robot's body
+DEFAULT_MAX_RASTER_MB = 1024.0
+BYTES_PER_PIXEL = 8  # the reflectance image and its blurred copy, float32 each
 
 
 @dataclass(frozen=True)
@@ -71,20 +74,47 @@ class Floor:
         )
 
 
+def raster_size(
+    maze: Maze, resolution_m: float = DEFAULT_RESOLUTION_M, margin_m: float = DEFAULT_MARGIN_M
+) -> tuple[int, int]:
+    """(rows, cols) of the maze's floor raster."""
+    x_min, y_min, x_max, y_max = maze.bounds_m(margin_m)
+    return (
+        int(np.ceil((y_max - y_min) / resolution_m)),
+        int(np.ceil((x_max - x_min) / resolution_m)),
+    )
+
+
+def check_raster_budget(
+    maze: Maze, resolution_m: float = DEFAULT_RESOLUTION_M, max_mb: float = DEFAULT_MAX_RASTER_MB
+) -> None:
+    """Refuse, before allocating anything, a floor whose raster would exceed ``max_mb``."""
+    rows, cols = raster_size(maze, resolution_m)
+    mb = rows * cols * BYTES_PER_PIXEL / 1e6
+    if mb > max_mb:
+        raise ParamsError(
+            f"{maze.source}: the floor raster would take {mb:,.0f} MB ({cols * resolution_m:.1f} x "
+            f"{rows * resolution_m:.1f} m at {resolution_m * 1000:g} mm per pixel), over the "
+            f"{max_mb:g} MB budget (sim.max_raster_mb); split the maze, or raise the budget"
+        )
+
+
 def rasterise(
     maze: Maze,
     resolution_m: float = DEFAULT_RESOLUTION_M,
     margin_m: float = DEFAULT_MARGIN_M,
+    max_mb: float = DEFAULT_MAX_RASTER_MB,
 ) -> Floor:
     """Draw the maze: floor reflectance everywhere, tape along every edge, the end zone.
 
     A pixel is tape when its centre lies inside a tape rectangle. Each edge's rectangle
     runs half a line width past both end points, so corners and junctions are filled and a
-    dead end's tape ends half a width beyond its point.
+    dead end's tape ends half a width beyond its point. A raster over ``max_mb`` is
+    refused with the figure (ParamsError) before anything is allocated.
     """
+    check_raster_budget(maze, resolution_m, max_mb)
     x_min, y_min, x_max, y_max = maze.bounds_m(margin_m)
-    cols = int(np.ceil((x_max - x_min) / resolution_m))
-    rows = int(np.ceil((y_max - y_min) / resolution_m))
+    rows, cols = raster_size(maze, resolution_m, margin_m)
     image = np.full((rows, cols), maze.floor_reflectance, dtype=np.float32)
     floor = Floor(image, x_min, y_max, resolution_m, maze.floor_reflectance, maze.tape_reflectance)
     half = maze.line_width_m / 2

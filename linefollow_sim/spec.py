@@ -60,6 +60,15 @@ class SimParams:
     raster_resolution_m: float = field(
         default=0.001, metadata={"unit": "m", "doc": "floor raster pixel", "lo": 1e-4, "hi": 0.01}
     )
+    max_raster_mb: float = field(
+        default=1024.0,
+        metadata={
+            "unit": "MB",
+            "doc": "refuse a maze whose floor raster is larger",
+            "lo": 1.0,
+            "hi": 1e6,
+        },
+    )
     off_floor_margin_m: float = field(
         default=0.05,
         metadata={

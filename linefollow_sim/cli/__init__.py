@@ -11,7 +11,7 @@ import sys
 
 from linefollow_sim import __version__
 from linefollow_sim.cli import run, section_v, tools
-from linefollow_sim.cli.common import EXIT_BAD_INPUT
+from linefollow_sim.cli.common import EXIT_BAD_INPUT, EXIT_INTERRUPTED
 from linefollow_sim.errors import InputError
 
 COMMANDS = {
@@ -44,6 +44,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return COMMANDS[args.command](args)
+    except KeyboardInterrupt:
+        print("linefollow-sim: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except InputError as exc:
         print(f"linefollow-sim: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

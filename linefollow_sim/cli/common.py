@@ -10,6 +10,7 @@ from linefollow_sim.controller.distance import ESTIMATORS
 from linefollow_sim.controller.mission.params import ALGORITHMS, FOLLOWERS
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_INTERRUPTED = 130  # Ctrl-C, as shells report SIGINT
 
 
 class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):

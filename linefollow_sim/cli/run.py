@@ -110,10 +110,50 @@ def options_from_args(args: argparse.Namespace) -> RunOptions:
     )
 
 
+OUTPUT_FILES = ("report.json", "run.png", "segments.png", "telemetry.csv", "run.mp4")
+MAX_VIDEO_FRAMES = 30_000  # 25 minutes of film at 20 fps
+
+
+def check_outputs(args: argparse.Namespace, max_time_s: float) -> None:
+    """Find problems with the output folder and the film before simulating, not after."""
+    out: Path = args.out
+    if out.exists() and not out.is_dir():
+        raise ParamsError(f"--out {out}: exists and is not a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".linefollow-write-test"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as exc:
+        raise ParamsError(f"--out {out}: cannot write there ({exc.strerror or exc})") from None
+    if args.video:
+        frames = max_time_s / args.video_speed * 20
+        if frames > MAX_VIDEO_FRAMES:
+            raise ParamsError(
+                f"--video-speed {args.video_speed:g}: a run of up to {max_time_s:g} s would be "
+                f"{frames:,.0f} frames (at most {MAX_VIDEO_FRAMES:,}); raise --video-speed or "
+                "lower --max-time"
+            )
+
+
 def write_outputs(result: RunResult, report: dict[str, Any], args: argparse.Namespace) -> None:
-    """report.json, then what was asked for: run.png, segments.png, telemetry, run.mp4."""
+    """report.json, then what was asked for: run.png, segments.png, telemetry, run.mp4.
+
+    Files a previous run left in the folder that this one does not write are removed, so
+    nothing in it belongs to another run.
+    """
     out: Path = args.out
     maze = result.spec.maze
+    wanted = {
+        "report.json": True,
+        "run.png": not args.no_png,
+        "segments.png": args.plots,
+        "telemetry.csv": args.telemetry,
+        "run.mp4": args.video,
+    }
+    for name in OUTPUT_FILES:
+        if not wanted[name]:
+            (out / name).unlink(missing_ok=True)
     write_json(out / "report.json", report)
     if not args.no_png:
         from linefollow_sim.render.png import render_run_png  # only when drawing
@@ -152,6 +192,7 @@ def write_outputs(result: RunResult, report: dict[str, Any], args: argparse.Name
 
 
 def _finish(spec: RunSpec, args: argparse.Namespace) -> int:
+    check_outputs(args, spec.sim.max_time_s)
     result = simulate(spec)
     report = build_report(result)
     write_outputs(result, report, args)

@@ -76,6 +76,9 @@ def add_batch(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--scheduler", help="address of a Dask distributed scheduler to run on")
     p.add_argument("--resume", action="store_true", help="skip the runs already in DIR/runs")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--keep-reports", action="store_true", help="also keep each run's report: DIR/reports/"
+    )
     p.add_argument("--out", type=Path, required=True, help="output folder")
     add_robot_options(p)
     add_builtin_options(p)
@@ -98,8 +101,15 @@ def cmd_batch(args: argparse.Namespace) -> int:
     jobs = batch.make_jobs(
         batch.expand_mazes(args.mazes), args.seeds, batch.parse_sets(args.sets), base
     )
+    batch.check_jobs(jobs)  # every job checked before any runs
     rows = batch.run_batch(
-        jobs, args.out, args.workers, args.scheduler, args.resume, progress=not args.no_progress
+        jobs,
+        args.out,
+        args.workers,
+        args.scheduler,
+        args.resume,
+        progress=not args.no_progress,
+        keep_reports=args.keep_reports,
     )
     print(batch.format_aggregate(batch.aggregate(rows)))
     ok = sum(r["status"] == "ok" for r in rows)

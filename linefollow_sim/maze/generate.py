@@ -17,6 +17,8 @@ from pathlib import Path
 from linefollow_sim.maze.format import maze_from_mapping
 from linefollow_sim.maze.model import Maze
 
+MAX_GRID = 100  # 100 x 100 nodes is already a 30 m floor
+
 
 def generate_mapping(
     cols: int,
@@ -29,6 +31,8 @@ def generate_mapping(
     """The maze as a v1 file's table (cm), ready for ``maze_from_mapping`` or TOML."""
     if cols < 2 or rows < 2:
         raise ValueError("a generated maze needs at least 2 columns and 2 rows")
+    if cols > MAX_GRID or rows > MAX_GRID:
+        raise ValueError(f"a generated maze has at most {MAX_GRID} columns and rows")
     if not 0.0 <= loops <= 1.0:
         raise ValueError("loops must be a fraction between 0 and 1")
     rng = random.Random(seed)
