@@ -21,10 +21,16 @@ from linefollow_sim.controller.odometry import Odometry
 G = RobotGeometry()
 
 
+def _sweep(cal: SensorCalibration, *frames: tuple) -> None:
+    """Each frame held for a few ticks, as a sweep lingers over floor and tape."""
+    for frame in frames:
+        for _ in range(4):
+            cal.update(frame)
+
+
 def _sensor() -> LineSensor:
     cal = SensorCalibration(8)
-    cal.update((0,) * 8)
-    cal.update((1000,) * 8)
+    _sweep(cal, (0,) * 8, (1000,) * 8)
     return LineSensor(cal, G.lateral_offsets_m())
 
 
@@ -45,8 +51,7 @@ def test_line_offset_is_left_positive_and_none_without_tape():
 
 def test_line_sensor_applies_the_calibration():
     cal = SensorCalibration(8)
-    cal.update((100,) * 8)
-    cal.update((300,) * 4 + (900,) * 4)
+    _sweep(cal, (100,) * 8, (300,) * 4 + (900,) * 4)
     sensor = LineSensor(cal, G.lateral_offsets_m())
     # 280 counts is dark for a sensor whose range is 100..300, light for one of 100..900.
     mask, _ = sensor.sense((280,) * 8)
@@ -55,11 +60,42 @@ def test_line_sensor_applies_the_calibration():
 
 def test_calibration_maps_min_to_0_and_max_to_1000():
     cal = SensorCalibration(3)
-    cal.update((100, 200, 300))
-    cal.update((900, 700, 310))
+    _sweep(cal, (100, 200, 300), (900, 700, 310))
     assert cal.calibrated((100, 700, 305)) == [0, 1000, 500]
     assert cal.calibrated((50, 800, 305)) == [0, 1000, 500]  # clipped
     assert cal.contrast() == 10
+
+
+def test_calibration_levels_and_thresholds_come_through_the_noise():
+    """Over a noisy ADC (30 counts), single-reading extremes lie 3 deviations out; the
+    levels from 4-sample averages do not, the noise is measured, and the floor's readings
+    stay below the presence threshold that noise sets."""
+    import random
+
+    rng = random.Random(3)
+    cal = SensorCalibration(8)
+    for k in range(800):  # a sweep: floor, then tape, under every sensor
+        level = 200 if (k // 100) % 2 == 0 else 900
+        cal.update(tuple(round(level + rng.gauss(0, 30)) for _ in range(8)))
+    assert all(140 < lo < 185 for lo in cal.minimum)  # single readings reach 200 - 100
+    assert all(26 < sd < 34 for sd in cal.noise_counts())
+    sensor = LineSensor(cal, G.lateral_offsets_m())
+    phantoms = 0
+    for _ in range(2000):
+        _, offset = sensor.sense(tuple(round(200 + rng.gauss(0, 30)) for _ in range(8)))
+        phantoms += offset is not None
+    assert phantoms < 5  # bare floor: no tape invented
+
+
+def test_the_dark_mask_has_hysteresis():
+    cal = SensorCalibration(8)
+    for k in range(40):
+        cal.update(tuple(((0, 1000)[(k // 8) % 2] + (k % 2) * 40,) * 8))  # 20 counts of noise
+    sensor = LineSensor(cal, G.lateral_offsets_m())
+    near = 500  # just on the threshold: light coming from light, dark coming from dark
+    assert sensor.sense((near,) * 8)[0] == 0
+    assert sensor.sense((1000,) * 8)[0] == 0xFF
+    assert sensor.sense((near,) * 8)[0] == 0xFF
 
 
 def _frame(left_m: float, right_m: float, t: float = 0.0) -> Frame:
@@ -114,3 +150,9 @@ def test_duty_ramp_limits_growth_only():
     assert _ramp(0.5, 0.0, 0.1) == 0.0  # braking acts at once
     assert _ramp(0.3, -0.3, 0.1) == pytest.approx(-0.1)  # reversal: via the brake
     assert _ramp(-0.2, -0.25, 0.1) == pytest.approx(-0.25)
+
+
+def test_pid_duties_saturate_within_the_motor_range():
+    f = PidFollower(PidParams(duty=0.45, kp_per_m=18.0, kd_s_per_m=0.0))
+    left, right = f.command(0.2, 0.0, Odometry(G))  # the line far off to the left
+    assert (left, right) == (-1.0, 1.0)

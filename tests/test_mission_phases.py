@@ -73,7 +73,7 @@ def _spin_up(m: Mission, readings, ticks: int = 3000) -> list[float]:
 
 def test_calibration_sweeps_the_array_both_ways_then_follows():
     m = Mission(G)
-    seen = _spin_up(m, lambda k: (100 + (k % 2) * 800,) * 8)  # tape and floor in turn
+    seen = _spin_up(m, lambda k: (100 + (k // 20 % 2) * 800,) * 8)  # tape and floor in turn
     assert m.phase == "follow"
     assert max(seen) == pytest.approx(math.radians(55), abs=math.radians(3))
     assert min(seen) == pytest.approx(-math.radians(55), abs=math.radians(3))
@@ -84,7 +84,7 @@ def test_calibration_sweeps_the_array_both_ways_then_follows():
 def test_calibration_that_sees_no_contrast_loses_the_robot():
     m = Mission(G)
     _spin_up(m, lambda k: (500 + k % 3,) * 8)
-    assert m.status == LOST and "too little contrast (2 counts)" in m.reason
+    assert m.status == LOST and "too little contrast (0 counts)" in m.reason
 
 
 def test_follow_hands_a_half_dark_array_to_the_crossing():

@@ -193,4 +193,6 @@ class PidFollower:
             offset_m, _ = self._kf.step(offset_m, 0.0)
         self._last_e, self._last_t = offset_m, t_s
         u = p.kp_per_m * offset_m + p.kd_s_per_m * de + p.ki_per_m_s * self._integral
-        return p.duty - u, p.duty + u
+        left, right = p.duty - u, p.duty + u
+        # A motor takes -1..1; a hard correction saturates (the contract refuses more).
+        return max(-1.0, min(1.0, left)), max(-1.0, min(1.0, right))

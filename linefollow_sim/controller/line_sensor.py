@@ -1,47 +1,77 @@
 """What the IR array says about the line: dark sensors, line position, dark runs.
 
 One pass per tick over the raw readings: calibrate (0..1000), mark the dark sensors, and
-average the line position, as Pololu's QTR ``readLineBlack`` does.
+average the line position, as Pololu's QTR ``readLineBlack`` does, with thresholds set
+from each sensor's measured noise so that a noisy ADC neither invents tape nor flickers:
+
+- a sensor counts towards the line (and says "tape present") above ``PRESENT_THRESHOLD``
+  or six noise deviations, whichever is higher (the floor reads about 1.5 deviations up
+  after calibration: 4.5 deviations of margin);
+- a sensor is dark above ``DARK_THRESHOLD`` plus a hysteresis of two noise deviations,
+  and stays dark until it falls below ``DARK_THRESHOLD`` less the same: a symmetric band,
+  so the midpoint of a crossing (the junction centre) does not move.
 """
 
 from linefollow_sim.controller.calibration import SensorCalibration
 
 DARK_THRESHOLD = 500  # calibrated value (0..1000) above which a sensor is over tape
-PRESENT_THRESHOLD = 150  # any sensor above this: some tape is under the array
+PRESENT_THRESHOLD = 150  # above this (or six noise deviations): some tape under the sensor
 
 
 class LineSensor:
     """Turns raw readings into (dark mask, line offset) with a calibration."""
 
-    def __init__(self, calibration: SensorCalibration, lateral_m: tuple[float, ...]) -> None:
+    def __init__(self, calibration: SensorCalibration, lateral_m: tuple) -> None:
         self.calibration = calibration
         self._lateral = lateral_m
+        self._mask = 0
+        self._tuned = None  # the calibration's scale the thresholds were set for
+        self._present: list = []
+        self._dark_on: list = []
+        self._dark_off: list = []
 
-    def sense(self, raw: tuple[int, ...]) -> tuple[int, float | None]:
+    def _tune(self, scale: list) -> None:
+        """Thresholds per sensor from its noise, in calibrated units."""
+        noise = self.calibration.noise_counts()
+        self._present, self._dark_on, self._dark_off = [], [], []
+        for k, sd in zip(scale, noise):
+            sd_c = sd * k
+            self._present.append(max(PRESENT_THRESHOLD, 6.0 * sd_c))
+            band = min(2.0 * sd_c, 200.0)
+            self._dark_on.append(DARK_THRESHOLD + band)
+            self._dark_off.append(DARK_THRESHOLD - band)
+        self._tuned = scale
+
+    def sense(self, raw: tuple) -> tuple:
         """(mask, offset): bit i of mask set when sensor i (0 = leftmost) is dark; offset is
         the weighted line position across the array in m, left positive, None if no tape.
-        Sensors below the presence threshold do not count towards the position.
+        Sensors below their presence threshold do not count towards the position.
         """
         cal = self.calibration
         scale = cal.scale()
+        if scale is not self._tuned:
+            self._tune(scale)
+        previous = self._mask
         mask = 0
         bit = 1
         total = 0.0
         moment = 0.0
-        for v, lo, k, y in zip(raw, cal.minimum, scale, self._lateral):
+        present, dark_on, dark_off = self._present, self._dark_on, self._dark_off
+        for i, (v, lo, k, y) in enumerate(zip(raw, cal.minimum, scale, self._lateral)):
             c = (v - lo) * k
             if c > 1000.0:
                 c = 1000.0
-            if c > PRESENT_THRESHOLD:
+            if c > present[i]:
                 total += c
                 moment += c * y
-                if c > DARK_THRESHOLD:
-                    mask |= bit
+            if c > (dark_off[i] if previous & bit else dark_on[i]):
+                mask |= bit
             bit <<= 1
+        self._mask = mask
         return mask, (moment / total if total else None)
 
 
-def dark_runs(mask: int, count: int) -> list[tuple[int, int]]:
+def dark_runs(mask: int, count: int) -> list:
     """Contiguous runs of dark sensors, left to right, as (first, last) indices."""
     runs = []
     i = 0

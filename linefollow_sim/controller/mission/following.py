@@ -3,7 +3,10 @@
 - half of the array dark (a side branch, a crossing line, the end zone): the crossing
   begins (phase ``crossing``, in the same tick);
 - no tape under the array for ``gap_m``: the line ended, a dead end. Its point lies half a
-  tape width before where the array lost the tape; the robot turns round there.
+  tape width before where the array lost the tape; the robot turns round there. While it
+  makes sure, it drives on along the line's direction: the follower's last command can be
+  a hard turn (its derivative term kicks as the tape's end leaves the array), and repeated
+  it spins the robot in place, where no distance is driven and no gap ever completes.
 """
 
 from linefollow_sim.controller.contract import STOP, Command
@@ -31,6 +34,7 @@ class FollowPhase(Phase):
         if offset is None:
             if self.gap_start is None:
                 self.gap_start = m.edge_s
+                m.axis.hold(s, m.odo.rotation_rad)
             if s - self.gap_start > m.p.gap_m:
                 # The tape ended: a dead end. Its point lies half a tape width before the
                 # end of the tape, which the array lost at gap_start.
@@ -47,7 +51,7 @@ class FollowPhase(Phase):
                 if m.status == RUNNING:
                     m.begin_turn(BACK)
                 return STOP
-            return m.last_cmd
+            return m.hold_axis()
         self.gap_start = None
         m.axis.add(s, m.odo.rotation_rad, offset)
         left, right = m.follower.command(offset, t, m.odo)

@@ -102,7 +102,6 @@ class Mission:
         self.turn_kind = ""
         self.reopen: tuple | None = None  # (event, s of point, was back): next segment's start
         self.ignore_until = 0.0
-        self.last_cmd = STOP
         self.now = 0.0
         self.edge_s = 0.0
         self._tick_s = 0.0
@@ -169,7 +168,6 @@ class Mission:
         else:
             mask, offset = self.line.sense(frame[1])
             cmd = self._current.step(self, t, s, mask, offset)
-        self.last_cmd = cmd
         return self.slew.limit(cmd, t)
 
     # -- what the phases share -----------------------------------------------------------
