@@ -159,7 +159,10 @@ def check_value(value: Any, info: FieldInfo, where: str) -> Any:
         if kind == "int" and not isinstance(value, int):
             raise ParamsError(f"{where}: expected an integer, got {value!r}")
         if kind == "float":
-            value = float(value)
+            try:
+                value = float(value)
+            except OverflowError:
+                raise ParamsError(f"{where}: far too large ({len(str(value))} digits)") from None
             if not math.isfinite(value):
                 raise ParamsError(f"{where}: must be a finite number, got {value!r}")
         if (info.lo is not None and value < info.lo) or (info.hi is not None and value > info.hi):

@@ -256,3 +256,9 @@ def test_recent_window_keeps_the_last_values_oldest_first():
     assert list(w) == [2, 3, 4] and (w.oldest(), w.newest(), len(w)) == (2, 4, 3)
     w.clear()
     assert list(w) == [] and len(w) == 0
+
+
+def test_holding_the_line_at_full_junction_duty_stays_within_the_motor_range():
+    m = Mission(G, MissionParams(junction_duty=1.0))
+    m.axis.held_rad = 1.0  # far to the left of where the robot points
+    assert m.hold_axis() == (0.85, 1.0)

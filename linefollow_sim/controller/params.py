@@ -108,7 +108,10 @@ class Param:
             if not isinstance(value, int):
                 raise ValueError(self.name + ": expected an integer, got " + repr(value))
         else:
-            value = float(value)
+            try:
+                value = float(value)
+            except OverflowError:
+                raise ValueError(self.name + ": far too large a number") from None
             if math.isnan(value) or math.isinf(value):
                 raise ValueError(self.name + ": must be a finite number, got " + repr(value))
         lo, hi = self.lo, self.hi

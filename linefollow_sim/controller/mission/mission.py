@@ -207,7 +207,7 @@ class Mission:
         err = self.axis.held_rad - self.odo.rotation_rad
         u = max(-0.15, min(0.15, self.p.heading_gain_per_rad * err))
         d = self.p.junction_duty
-        return Command(d - u, d + u)
+        return Command(max(-1.0, d - u), min(1.0, d + u))
 
     def begin_turn(self, way: str) -> None:
         self.stopping.pending = way
