@@ -20,8 +20,8 @@ class SensorCalibration:
 
     def __init__(self, count: int) -> None:
         self.count = count
-        self.minimum = [1 << 30] * count
-        self.maximum = [-1] * count
+        self.minimum: list = [1 << 30] * count
+        self.maximum: list = [-1] * count
         self._recent: list = []  # the last _TAPS raw frames
         self._last: tuple | None = None
         self._step_sum = [0] * count

@@ -25,7 +25,7 @@ class LineSensor:
         self.calibration = calibration
         self._lateral = lateral_m
         self._mask = 0
-        self._tuned = None  # the calibration's scale the thresholds were set for
+        self._tuned: list | None = None  # the calibration scale the thresholds were set for
         self._present: list = []
         self._dark_on: list = []
         self._dark_off: list = []
