@@ -238,15 +238,36 @@ def test_the_line_axis_is_the_mean_heading_corrected_by_the_swing():
     slant = math.radians(10.0)
     for k in range(101):  # 10 cm at 10 degrees to the line (its axis at heading 0)
         s = k * 0.001
-        axis.add(s, slant, 0.005 - s * math.tan(slant))  # the line slides rightwards
+        axis.add(s, slant, 0.005 - s * math.tan(slant), 0.0, 0.0)  # the line slides right
     assert axis.mean(0.1, 9.0) == pytest.approx(0.0, abs=math.radians(0.5))
     weave = LineAxis(window_m=0.1, sensor_offset_m=0.04)
     for k in range(301):  # a follower weaving by +-0.1 rad about the line, settled
         s = k * 0.001
         psi = 0.1 * math.sin(s / 0.01)
-        weave.add(s, psi, -0.01 * (0.1 * -math.cos(s / 0.01) + 0.1) - 0.04 * psi)
+        weave.add(s, psi, -0.01 * (0.1 * -math.cos(s / 0.01) + 0.1) - 0.04 * psi, 0.0, 0.0)
     assert abs(weave.mean(0.3, 9.0)) < 0.02
     assert LineAxis(0.1, 0.04).mean(0.0, 0.7) == 0.7  # nothing followed yet: the fallback
+
+
+def test_the_axles_side_offset_comes_from_the_array_and_the_encoders():
+    """Following north 3 mm right of the line, parallel to it: the array sees the line
+    3 mm to its left; then the robot drifts 2 mm further right by its encoders."""
+    axis = LineAxis(window_m=0.1, sensor_offset_m=0.04)
+    for k in range(100):
+        s = k * 0.001
+        axis.add(s, 0.0, 0.003, 0.003, s)  # odometry: x east, y north; heading north
+    axis.hold(0.099, 0.0)
+    ref = axis.side_reference(0.099, 0.04)
+    assert ref[0] == pytest.approx(-0.003)  # the axle: 3 mm right of the line
+    assert axis.side_now(ref, 0.005, 0.12) == pytest.approx(-0.005)
+    # A robot turned 10 degrees left of the line puts its array 7 mm left of its axle.
+    turned = LineAxis(window_m=0.1, sensor_offset_m=0.04)
+    for k in range(100):
+        turned.add(k * 0.001, 0.0, 0.0, 0.0, k * 0.001)
+    turned.held_rad = -math.radians(10.0)  # the line points 10 degrees right
+    assert turned.side_reference(0.099, 0.04)[0] == pytest.approx(
+        -0.04 * math.radians(10.0)
+    )
 
 
 def test_recent_window_keeps_the_last_values_oldest_first():

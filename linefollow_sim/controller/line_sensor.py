@@ -4,9 +4,16 @@ One pass per tick over the raw readings: calibrate (0..1000), mark the dark sens
 average the line position, as Pololu's QTR ``readLineBlack`` does, with thresholds set
 from each sensor's measured noise so that a noisy ADC neither invents tape nor flickers:
 
-- a sensor counts towards the line (and says "tape present") above ``PRESENT_THRESHOLD``
-  or six noise deviations, whichever is higher (the floor reads about 1.5 deviations up
-  after calibration: 4.5 deviations of margin);
+- tape is present when a sensor reads above ``PRESENT_THRESHOLD`` or six noise
+  deviations, whichever is higher (the floor reads about 1.5 deviations up after
+  calibration: 4.5 deviations of margin);
+- the line's position is the centroid of every sensor's reading above a floor of
+  ``WEIGHT_FLOOR`` or four noise deviations, less that floor: a sensor a few millimetres
+  beside the tape reads a few per cent, and that is what tells where a 19 mm line lies
+  between two sensors that both read full black (cutting it off at the presence threshold
+  left a dead band of +-2.5 mm, where the follower got no correction and the motor
+  mismatch parked the robot at one edge of it); taking the floor off keeps the position
+  continuous as a sensor's reading rises through it;
 - a sensor is dark above ``DARK_THRESHOLD`` plus a hysteresis of two noise deviations,
   and stays dark until it falls below ``DARK_THRESHOLD`` less the same: a symmetric band,
   so the midpoint of a crossing (the junction centre) does not move.
@@ -16,6 +23,7 @@ from linefollow_sim.controller.calibration import SensorCalibration
 
 DARK_THRESHOLD = 500  # calibrated value (0..1000) above which a sensor is over tape
 PRESENT_THRESHOLD = 150  # above this (or six noise deviations): some tape under the sensor
+WEIGHT_FLOOR = 30  # above this (or four noise deviations) a reading weighs in the position
 
 
 class LineSensor:
@@ -27,16 +35,18 @@ class LineSensor:
         self._mask = 0
         self._tuned: list | None = None  # the calibration scale the thresholds were set for
         self._present: list = []
+        self._floor: list = []
         self._dark_on: list = []
         self._dark_off: list = []
 
     def _tune(self, scale: list) -> None:
         """Thresholds per sensor from its noise, in calibrated units."""
         noise = self.calibration.noise_counts()
-        self._present, self._dark_on, self._dark_off = [], [], []
+        self._present, self._floor, self._dark_on, self._dark_off = [], [], [], []
         for k, sd in zip(scale, noise):
             sd_c = sd * k
             self._present.append(max(PRESENT_THRESHOLD, 6.0 * sd_c))
+            self._floor.append(max(WEIGHT_FLOOR, 4.0 * sd_c))
             band = min(2.0 * sd_c, 200.0)
             self._dark_on.append(DARK_THRESHOLD + band)
             self._dark_off.append(DARK_THRESHOLD - band)
@@ -45,7 +55,7 @@ class LineSensor:
     def sense(self, raw: tuple) -> tuple:
         """(mask, offset): bit i of mask set when sensor i (0 = leftmost) is dark; offset is
         the weighted line position across the array in m, left positive, None if no tape.
-        Sensors below their presence threshold do not count towards the position.
+        Readings below a sensor's noise floor do not count towards the position.
         """
         cal = self.calibration
         scale = cal.scale()
@@ -56,19 +66,28 @@ class LineSensor:
         bit = 1
         total = 0.0
         moment = 0.0
-        present, dark_on, dark_off = self._present, self._dark_on, self._dark_off
+        present, floor, dark_on, dark_off = (
+            self._present,
+            self._floor,
+            self._dark_on,
+            self._dark_off,
+        )
+        seen = False
         for i, (v, lo, k, y) in enumerate(zip(raw, cal.minimum, scale, self._lateral)):
             c = (v - lo) * k
             if c > 1000.0:
                 c = 1000.0
-            if c > present[i]:
-                total += c
-                moment += c * y
+            if c > floor[i]:
+                w = c - floor[i]
+                total += w
+                moment += w * y
+                if c > present[i]:
+                    seen = True
             if c > (dark_off[i] if previous & bit else dark_on[i]):
                 mask |= bit
             bit <<= 1
         self._mask = mask
-        return mask, (moment / total if total else None)
+        return mask, (moment / total if seen else None)
 
 
 def dark_runs(mask: int, count: int) -> list:

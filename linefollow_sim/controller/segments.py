@@ -3,8 +3,9 @@
 A segment starts where the robot leaves a point and ends where it reaches the next one.
 Both ends are where the controller *believes* the points are: a junction centre is ahead
 of the axle when the robot decides there, a dead end's point is ahead of the axle when the
-array loses the tape. So the ends are extrapolated along the heading by the distance the
-controller put the point ahead of (or behind) its axle. Everything here is the
+array loses the tape, and either lies on the line, which the axle is rarely exactly on.
+So the ends are the axle's position moved by the distance the controller put the point
+ahead of (or behind) its axle, and by its offset to the side. Everything here is the
 controller's own data: encoder distances, its follower's corrective rotations, its
 odometry.
 """
@@ -95,15 +96,17 @@ class SegmentRecorder:
         start_event: int,
         stage: str,
         offset_m: float = 0.0,
+        side_m: float = 0.0,
     ) -> None:
-        """Start a segment at a point ``offset_m`` ahead of the axle (negative: behind)."""
+        """Start a segment at a point ``offset_m`` ahead of the axle (negative: behind) and
+        ``side_m`` to its left (negative: right)."""
         c, s = math.cos(odo.heading_rad), math.sin(odo.heading_rad)
         self._open = Segment(start_event, -1, stage)
         self._start = (
             odo.left_m + offset_m,
             odo.right_m + offset_m,
-            odo.x_m + offset_m * c,
-            odo.y_m + offset_m * s,
+            odo.x_m + offset_m * c - side_m * s,
+            odo.y_m + offset_m * s + side_m * c,
         )
         self._turns0 = rotations_so_far
         self._last_s = odo.distance_m
@@ -126,8 +129,10 @@ class SegmentRecorder:
         counts: tuple,
         end_event: int,
         offset_m: float = 0.0,
+        side_m: float = 0.0,
     ) -> Segment | None:
-        """End the open segment at a point ``offset_m`` ahead of the axle.
+        """End the open segment at a point ``offset_m`` ahead of the axle, ``side_m`` to
+        its left.
 
         ``counts``: the follower's (N_R so far, N_L so far, list of its rotations).
         """
@@ -140,8 +145,8 @@ class SegmentRecorder:
         seg.end_event = end_event
         seg.left_m = odo.left_m + offset_m - l0
         seg.right_m = odo.right_m + offset_m - r0
-        seg.dx_m = odo.x_m + offset_m * c - x0
-        seg.dy_m = odo.y_m + offset_m * s - y0
+        seg.dx_m = odo.x_m + offset_m * c - side_m * s - x0
+        seg.dy_m = odo.y_m + offset_m * s + side_m * c - y0
         seg.n_right = n_right - self._turns0[0]
         seg.n_left = n_left - self._turns0[1]
         for i in range(self._turns0[2], len(rotations)):

@@ -77,3 +77,27 @@ def test_generated_mazes_are_mapped_correctly(size, seed, follower):
     assert truth["map_correct"], truth["problems"]
     assert truth["path_optimal"]
     assert truth["max_point_error_cm"] < 5.0
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+@pytest.mark.parametrize("maze_name", ["grid_12cm", "comb_12cm"])
+def test_mazes_at_the_shortest_edge_map_correctly_and_straight_segments_are_unbiased(
+    maze_name, seed
+):
+    """Neighbours 12 cm apart never merge; segments driven straight through junction
+    after junction have no bias (a +6 % one once put the ninth T of the comb 6 cm off).
+    Segments that begin with a turn carry the robot's side offset on the line it turned
+    off, which the array reads to about +-1 mm (its two middle sensors both read full
+    black on a 19 mm line), and after the goal's blind turn more: up to 10 % of 12 cm."""
+    report = _map(maze_name, "pid", seed)
+    assert report["status"] == "ok", report["reason"]
+    truth = report["truth"]
+    assert truth["map_correct"], truth["problems"]
+    assert truth["max_point_error_cm"] < 1.5
+    short = [s for s in report["segments"] if s["true_cm"] == 12.0]
+    errors = [s["estimates_cm"]["odometry"] / 12.0 - 1 for s in short]
+    assert len(errors) >= 8
+    assert max(abs(e) for e in errors) < 0.12
+    if maze_name == "comb_12cm":
+        straight = errors[:8]  # north through T0 .. T8, one after another
+        assert abs(sum(straight) / len(straight)) < 0.01

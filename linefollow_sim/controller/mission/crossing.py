@@ -9,6 +9,12 @@ dark reading, one sensor offset ahead of where the array saw it. Then the naviga
 decides: straight on (back to ``follow``), or drive the axle onto the centre
 (``to_centre``) and turn there. Dark under the whole array for longer than ``end_zone_m``
 is the end zone (phase ``end_zone``).
+
+The robot rarely crosses a junction exactly on its line: a few millimetres to one side,
+which after a turn becomes a few millimetres along the next segment, and it brakes a
+centimetre past the centre, which after a turn is a centimetre to the side. The crossing
+keeps the axle's side offset from the line (from the array's last reading before the
+junction and the encoders since), so that segments end and start at the junction itself.
 """
 
 from linefollow_sim.controller.contract import STOP, Command
@@ -26,11 +32,13 @@ class CrossingPhase(Phase):
         self.end_s = -1.0  # where both outermost sensors saw floor again (-1: not yet)
         self.all_dark_s: float | None = None  # where the whole array went dark
         self.ways: set = set()
+        self.side_ref: tuple = (0.0, None, None)  # the axle's side offset before the junction
 
     def begin(self, m, t: float, s: float) -> None:
         self.begin_s = m.edge_s
         self.begin_t = t
         m.axis.hold(s, m.odo.rotation_rad)
+        self.side_ref = m.axis.side_reference(s, m.g.sensor_offset_m)
         self.end_s = -1.0
         self.all_dark_s = None
         self.ways = set()
@@ -44,7 +52,7 @@ class CrossingPhase(Phase):
                 # The goal point is the end zone's centre, half its size past its edge.
                 goal_ahead = self.all_dark_s - s + m.g.sensor_offset_m
                 goal_ahead += p.end_zone_size_m / 2
-                choice = decide(m, t, frozenset(), goal_ahead, goal=True)
+                choice = decide(m, t, frozenset(), goal_ahead, self.axle_side_m(m), goal=True)
                 m.end_zone.begin(s, self.all_dark_s, choice)
                 m.go("end_zone")
                 return m.hold_axis()
@@ -61,7 +69,7 @@ class CrossingPhase(Phase):
             if mask:
                 self.ways.add(STRAIGHT)
             centre_s = 0.5 * (self.begin_s + self.end_s) + m.g.sensor_offset_m
-            choice = decide(m, t, frozenset(self.ways), centre_s - s)
+            choice = decide(m, t, frozenset(self.ways), centre_s - s, self.axle_side_m(m))
             if m.status != RUNNING:
                 return STOP
             if choice == STRAIGHT:
@@ -76,6 +84,11 @@ class CrossingPhase(Phase):
             m.to_centre.begin(centre_s, choice)
             m.go("to_centre")
         return m.hold_axis()
+
+    def axle_side_m(self, m) -> float:
+        """The axle's offset from the line now (left positive): before the junction,
+        plus the encoders' sideways travel since, across the line's held direction."""
+        return m.axis.side_now(self.side_ref, m.odo.x_m, m.odo.y_m)
 
 
 class ToCentrePhase(Phase):

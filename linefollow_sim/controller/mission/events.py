@@ -71,16 +71,26 @@ class JunctionEvent:
         }
 
 
-def decide(m, t: float, ways: frozenset, ahead_m: float, goal: bool = False) -> str:
+def decide(
+    m,
+    t: float,
+    ways: frozenset,
+    ahead_m: float,
+    axle_side_m: float = 0.0,
+    goal: bool = False,
+) -> str:
     """Ask the navigator at a point ``ahead_m`` ahead of the axle and record the event.
 
-    ``m`` is the :class:`Mission`. Closes the segment that ends at this point and says
-    where the next one starts; may end the stage or the run.
+    ``m`` is the :class:`Mission`; ``axle_side_m`` the axle's offset from the line (left
+    positive): the point, on the line, lies that far to the other side. Closes the
+    segment that ends at this point and says where the next one starts; may end the stage
+    or the run.
     """
-    x, y = m.axle_ahead(ahead_m)
+    side = -axle_side_m
+    x, y = m.axle_ahead(ahead_m, side)
     odo = m.odo
     index = len(m.junctions)
-    seg = m.close_segment(index, ahead_m)
+    seg = m.close_segment(index, ahead_m, side)
     seg_m = estimate_m(seg, m.p.distance_estimator, m.p.distance) if seg else 0.0
     if seg is not None and m.stage == EXPLORE and seg_m > 0.05:
         m.time_model.add_cruise(seg_m, t - m.seg_t0)
@@ -89,9 +99,10 @@ def decide(m, t: float, ways: frozenset, ahead_m: float, goal: bool = False) -> 
     choice = nav.choose(ways, arrival)
     impossible = choice not in (BACK, STOP_HERE) and choice not in ways
     if choice == STRAIGHT and not impossible:
-        m.open_segment(index, ahead_m)  # the point is still ahead of the axle
+        m.open_segment(index, ahead_m, side)  # the point is still ahead of the axle
     else:
         m.reopen = (index, odo.distance_m + ahead_m, choice == BACK)
+        m.point_side_m = axle_side_m
     m.junctions.append(
         JunctionEvent(
             t,

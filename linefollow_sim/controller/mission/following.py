@@ -45,14 +45,16 @@ class FollowPhase(Phase):
                     - m.p.line_width_m / 2
                     - m.p.distance.tape_end_lag_m
                 )
-                self.gap_start = None
                 m.axis.hold(s, m.odo.rotation_rad)
-                decide(m, t, frozenset(), ahead)
+                ref = m.axis.side_reference(self.gap_start, m.g.sensor_offset_m)
+                side = m.axis.side_now(ref, m.odo.x_m, m.odo.y_m)
+                self.gap_start = None
+                decide(m, t, frozenset(), ahead, side)
                 if m.status == RUNNING:
                     m.begin_turn(BACK)
                 return STOP
             return m.hold_axis()
         self.gap_start = None
-        m.axis.add(s, m.odo.rotation_rad, offset)
+        m.axis.add(s, m.odo.rotation_rad, offset, m.odo.x_m, m.odo.y_m)
         left, right = m.follower.command(offset, t, m.odo)
         return Command(left, right)

@@ -28,7 +28,7 @@ from linefollow_sim.controller.mission.following import FollowPhase
 from linefollow_sim.controller.mission.motion import LineAxis, SlewLimiter, WheelSpeed
 from linefollow_sim.controller.mission.params import MissionParams
 from linefollow_sim.controller.mission.phase import Idle, Phase
-from linefollow_sim.controller.mission.turning import StopPhase, TurnPhase
+from linefollow_sim.controller.mission.turning import BackUpPhase, StopPhase, TurnPhase
 from linefollow_sim.controller.navigation import HandRuleNavigator, Navigator, StopAtFirstDeadEnd
 from linefollow_sim.controller.odometry import Odometry
 from linefollow_sim.controller.planning import TimeModel
@@ -101,6 +101,7 @@ class Mission:
         self.turn_t0 = 0.0
         self.turn_kind = ""
         self.reopen: tuple | None = None  # (event, s of point, was back): next segment's start
+        self.point_side_m = 0.0  # the axle's offset from the line at that point, left +
         self.ignore_until = 0.0
         self.now = 0.0
         self.edge_s = 0.0
@@ -112,6 +113,7 @@ class Mission:
         self.to_centre = ToCentrePhase()
         self.stopping = StopPhase()
         self.turning = TurnPhase()
+        self.backing = BackUpPhase()
         self.end_zone = EndZonePhase()
         self.reversing = ReversePhase()
         self._phases: dict = {}
@@ -121,6 +123,7 @@ class Mission:
             self.to_centre,
             self.stopping,
             self.turning,
+            self.backing,
             self.end_zone,
             self.reversing,
             Idle("done"),
@@ -182,31 +185,32 @@ class Mission:
         self.go("lost")
         return STOP
 
-    def axle_ahead(self, ahead_m: float) -> tuple:
+    def axle_ahead(self, ahead_m: float, side_m: float = 0.0) -> tuple:
+        """The point ``ahead_m`` ahead of the axle and ``side_m`` to its left (odometry)."""
         h = self.odo.heading_rad
-        return self.odo.x_m + ahead_m * math.cos(h), self.odo.y_m + ahead_m * math.sin(h)
+        c, s = math.cos(h), math.sin(h)
+        return self.odo.x_m + ahead_m * c - side_m * s, self.odo.y_m + ahead_m * s + side_m * c
 
-    def open_segment(self, start_event: int, offset_m: float = 0.0) -> None:
+    def open_segment(self, start_event: int, offset_m: float = 0.0, side_m: float = 0.0) -> None:
         f = self.follower
         counts = (f.right_turns, f.left_turns, len(f.rotations))
-        self.recorder.open(self.odo, counts, start_event, self.stage, offset_m)
+        self.recorder.open(self.odo, counts, start_event, self.stage, offset_m, side_m)
         self.seg_t0 = self.now
 
-    def close_segment(self, end_event: int, offset_m: float) -> Segment | None:
+    def close_segment(self, end_event: int, offset_m: float, side_m: float) -> Segment | None:
         f = self.follower
-        return self.recorder.close(
-            self.odo, (f.right_turns, f.left_turns, f.rotations), end_event, offset_m
-        )
+        counts = (f.right_turns, f.left_turns, f.rotations)
+        return self.recorder.close(self.odo, counts, end_event, offset_m, side_m)
 
-    def hold_axis(self) -> Command:
-        """Drive at junction speed along the line's direction, by the encoders.
+    def hold_axis(self, duty: float | None = None) -> Command:
+        """Drive at junction speed (or ``duty``) along the line's direction, by the encoders.
 
         Where the array cannot steer (crossing a junction, onto its centre, into the end
         zone), hold the mean heading the follower kept before it.
         """
         err = self.axis.held_rad - self.odo.rotation_rad
         u = max(-0.15, min(0.15, self.p.heading_gain_per_rad * err))
-        d = self.p.junction_duty
+        d = self.p.junction_duty if duty is None else duty
         return Command(max(-1.0, d - u), min(1.0, d + u))
 
     def begin_turn(self, way: str) -> None:

@@ -3,6 +3,8 @@
 Small pieces the phases share, each from encoder data only.
 """
 
+import math
+
 from linefollow_sim.controller.contract import Command
 from linefollow_sim.controller.window import RecentWindow
 
@@ -81,17 +83,23 @@ class LineAxis:
         axis = mean(psi) + (offset_end - offset_start + L (psi_end - psi_start)) / span
 
     (``offset`` the line's position across the array, left positive): the mean heading
-    corrected by where the swing left the robot.
+    corrected by where the swing left the robot. The last ``SKIP_M`` before the asked
+    distance are left out: as the array nears a junction (or a tape's end) its outer
+    sensors already see the other tape (a 2 mm footprint), which pulls the line's position
+    over by a centimetre and would tilt the estimate by several degrees.
     """
+
+    SKIP_M = 0.01
 
     def __init__(self, window_m: float, sensor_offset_m: float, samples: int = 400) -> None:
         self.window_m = window_m
         self.sensor_offset_m = sensor_offset_m
-        self._samples = RecentWindow(samples)  # (distance m, rotation rad, line offset m)
+        # (distance m, rotation rad, line offset m, odometry x m, y m)
+        self._samples = RecentWindow(samples)
         self.held_rad = 0.0
 
-    def add(self, s_m: float, rotation_rad: float, offset_m: float) -> None:
-        self._samples.append((s_m, rotation_rad, offset_m))
+    def add(self, s_m: float, rotation_rad: float, offset_m: float, x_m: float, y_m: float) -> None:
+        self._samples.append((s_m, rotation_rad, offset_m, x_m, y_m))
 
     def clear(self) -> None:
         self._samples.clear()
@@ -99,19 +107,52 @@ class LineAxis:
     def mean(self, s_m: float, fallback_rad: float) -> float:
         """The line's direction over the last ``window_m`` before ``s_m`` (``fallback_rad``
         if nothing was followed)."""
-        recent = [v for v in self._samples if v[0] >= s_m - self.window_m]
+        last = s_m - self.SKIP_M
+        recent = [v for v in self._samples if last - self.window_m <= v[0] <= last]
         if not recent:
             return fallback_rad
-        total = 0.0
-        for v in recent:
-            total += v[1]
-        mean = total / len(recent)
-        d0, psi0, off0 = recent[0]
-        d1, psi1, off1 = recent[-1]
+        d0, psi0, off0 = recent[0][:3]
+        d1, psi1, off1 = recent[-1][:3]
         span = d1 - d0
         if span < 0.02:  # too little following to read the swing from
-            return mean
+            total = 0.0
+            for v in recent:
+                total += v[1]
+            return total / len(recent)
+        # The mean over distance, not over ticks: the robot creeps right after a turn,
+        # where its heading is furthest off, and a tick mean would weight that most.
+        area = 0.0
+        for i in range(1, len(recent)):
+            a, b = recent[i - 1], recent[i]
+            area += 0.5 * (a[1] + b[1]) * (b[0] - a[0])
+        mean = area / span
         return mean + (off1 - off0 + self.sensor_offset_m * (psi1 - psi0)) / span
+
+    def side_reference(self, s_m: float, sensor_offset_m: float) -> tuple:
+        """(side_m, x_m, y_m): the axle's offset from the line (left positive) where the
+        array last read the line clean, ``SKIP_M`` to 3 cm before ``s_m``, and the
+        odometry position it was at.
+        The array sees the line ``offset`` to its left, and the heading's angle to the
+        line puts ``L sin(angle)`` between axle and array. (0, None, None) with no such
+        reading."""
+        for v in reversed(list(self._samples)):
+            d = v[0]
+            if d > s_m - self.SKIP_M:
+                continue
+            if d < s_m - 0.03:
+                break
+            side = -(v[2] + sensor_offset_m * (v[1] - self.held_rad))
+            return side, v[3], v[4]
+        return 0.0, None, None
+
+    def side_now(self, ref: tuple, x_m: float, y_m: float) -> float:
+        """The axle's offset from the line now: the reference's, plus the odometry's
+        sideways travel since across the line's held direction."""
+        side, x0, y0 = ref
+        if x0 is None:
+            return side
+        heading = math.pi / 2 + self.held_rad  # the line's direction in the odometry frame
+        return side - (x_m - x0) * math.sin(heading) + (y_m - y0) * math.cos(heading)
 
     def hold(self, s_m: float, fallback_rad: float) -> None:
         """From here on hold the line's present direction."""

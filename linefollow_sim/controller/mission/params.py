@@ -92,6 +92,13 @@ class MissionParams(Params):
             "brake_lead_m", 0.004, "start braking this far before the junction centre", 0.1, False
         ),
         _length(
+            "centre_tolerance_m",
+            0.003,
+            "stopped farther past a junction centre than this, back up onto it to turn",
+            0.1,
+        ),
+        _duty("back_up_duty", 0.12, "backing up onto a junction centre"),
+        _length(
             "end_zone_drive_m",
             0.05,
             "after the end zone is seen, drive the axle into it",
@@ -176,6 +183,8 @@ class MissionParams(Params):
     end_zone_m: float
     probe_ahead_m: float
     brake_lead_m: float
+    centre_tolerance_m: float
+    back_up_duty: float
     end_zone_drive_m: float
     stopped_mps: float
     min_turn_rad: float

@@ -1,9 +1,14 @@
 """Phases ``stop`` and ``turn``: come to rest, turn in place onto the new line, settle.
 
 ``stop`` waits until the wheels stand still. Before a turn (a way is pending) it starts
-``turn``; after one it opens the next segment where the robot now stands (after turning
-round, the point the robot turned at lies behind the axle by what was left to reach it)
-and hands over to ``follow``.
+``turn``; after one it opens the next segment at the point the robot turned at and hands
+over to ``follow``. That point lay ``along`` ahead of the axle (negative: it braked past
+it) and the axle ``side`` to the line's left; after a turn of a quarter or a half round,
+along and side trade places (see :func:`turned_offsets`). A robot braking from junction
+speed coasts a centimetre and a half past the centre; turning there would start the next
+line that far to its side, and the follower's hard correction spins a wheel, which the
+encoders count as distance. So past ``centre_tolerance_m`` it first backs up onto the
+centre (``back_up``).
 
 ``turn`` rotates in place until the array acquires the new line: past ``min_turn_rad``
 (measured from the line's direction, not from the heading the robot happened to have),
@@ -21,6 +26,18 @@ from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, EXPLORE, LEFT, RETURN
 
 
+def turned_offsets(way: str, along_m: float, side_m: float) -> tuple:
+    """Where a point lies after the robot turned by ``way``: (ahead, to the left) of the
+    axle, for a point that lay ``along_m`` ahead of it, on a line the axle was ``side_m``
+    to the left of. Turning left, the old forward is the new right and the old left the new
+    forward; turning right, the other way; turning round, both reverse."""
+    if way == LEFT:
+        return -side_m, -along_m
+    if way == BACK:
+        return -along_m, side_m
+    return side_m, along_m
+
+
 class StopPhase(Phase):
     name = "stop"
 
@@ -35,13 +52,14 @@ class StopPhase(Phase):
             # A turn is done: the next segment starts here.
             if m.reopen is not None:
                 event, s_point, back = m.reopen
-                offset = -(s_point - self.turn_s) if back else 0.0
+                way = BACK if back else m.turn_kind
+                offset, side = turned_offsets(way, s_point - self.turn_s, m.point_side_m)
                 m.reopen = None
                 if m.stage == RETURN and getattr(m.navigator, "ready_for_fast_run", False):
                     # Back on the start and turned round: the fast run begins here.
                     m.start_fast_run(offset)
                     return STOP
-                m.open_segment(event, offset)
+                m.open_segment(event, offset, side)
             if m.turn_kind and m.stage == EXPLORE:
                 m.time_model.add_turn(m.turn_kind, t - m.turn_t0)
             m.turn_kind = ""
@@ -49,11 +67,42 @@ class StopPhase(Phase):
             m.ignore_until = max(m.ignore_until, s + m.p.after_turn_ignore_m)
             m.go("follow")
             return STOP
+        if self.pending != BACK and m.reopen is not None:
+            past = s - m.reopen[1]
+            if past > m.p.centre_tolerance_m and not m.backing.done_for(m.reopen[0]):
+                m.backing.begin(m.reopen[0], m.reopen[1])
+                m.go("back_up")
+                return STOP
+            m.point_side_m = m.crossing.axle_side_m(m)  # as it stands, after braking
         self.turn_s = s
         m.turning.begin(m, self.pending)
         self.pending = ""
         m.go("turn")
         return m.turning.step(m, t, s, mask, offset)
+
+
+class BackUpPhase(Phase):
+    """Reverse slowly along the line's direction onto the point, then stop (once a point)."""
+
+    name = "back_up"
+
+    def __init__(self) -> None:
+        self.event = -1
+        self.to_s = 0.0
+
+    def begin(self, event: int, to_s: float) -> None:
+        self.event = event
+        self.to_s = to_s
+
+    def done_for(self, event: int) -> bool:
+        return self.event == event
+
+    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+        if s > self.to_s + 0.001:
+            forward = m.hold_axis(m.p.back_up_duty)
+            return Command(-forward[1], -forward[0])
+        m.go("stop")  # the turn that was pending follows once stopped
+        return STOP
 
 
 class TurnPhase(Phase):
