@@ -43,6 +43,8 @@ class FieldInfo:
     nested: type | None = None  # the sub-table's class
     optional: bool = False  # absent means None
     source: str = ""  # the part a default comes from
+    lo_open: bool = False  # the low bound itself is not allowed
+    hi_open: bool = False
 
 
 def read_toml(path: Path, error: type[Exception] = ParamsError) -> dict[str, Any]:
@@ -97,6 +99,8 @@ def _fields_of(cls: type) -> list[FieldInfo]:
                     p.hi,
                     p.choices,
                     p.cls,
+                    lo_open=p.lo_open,
+                    hi_open=p.hi_open,
                 )
             )
         return out
@@ -141,9 +145,9 @@ def _bounds(info: FieldInfo) -> str:
         return "one of " + ", ".join(str(c) for c in info.choices)
     parts = []
     if info.lo is not None:
-        parts.append(f">= {info.lo:g}")
+        parts.append(f"{'>' if info.lo_open else '>='} {info.lo:g}")
     if info.hi is not None:
-        parts.append(f"<= {info.hi:g}")
+        parts.append(f"{'<' if info.hi_open else '<='} {info.hi:g}")
     return " and ".join(parts)
 
 
@@ -165,7 +169,9 @@ def check_value(value: Any, info: FieldInfo, where: str) -> Any:
                 raise ParamsError(f"{where}: far too large ({len(str(value))} digits)") from None
             if not math.isfinite(value):
                 raise ParamsError(f"{where}: must be a finite number, got {value!r}")
-        if (info.lo is not None and value < info.lo) or (info.hi is not None and value > info.hi):
+        low = info.lo is not None and (value <= info.lo if info.lo_open else value < info.lo)
+        high = info.hi is not None and (value >= info.hi if info.hi_open else value > info.hi)
+        if low or high:
             raise ParamsError(f"{where}: must be {_bounds(info)}, got {value!r}")
         return value
     if kind == "bool":

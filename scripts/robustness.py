@@ -6,7 +6,8 @@ Generates ``--mazes`` random 5 x 5 mazes with loops (``linefollow-sim generate -
 --rows 5 --loops 0.25 --seed K``), maps each with the built-in firmware through ``batch``
 (one seed per maze, both followers), and prints the share of runs that end ``ok`` with a
 correct map. ``harsh``: motor mismatch 8 % and IR noise 30 counts together; ``noise``:
-IR noise from 8 (the default) to 48 counts; ``mismatch``: motor mismatch 0 to 16 %.
+IR noise from 8 (the default) to 120 counts (a 850-count span: 14 %); ``mismatch``: motor
+mismatch 0 to 32 %.
 """
 
 from __future__ import annotations
@@ -20,8 +21,8 @@ from linefollow_sim.maze.generate import generate_mapping, write_maze_toml
 
 SWEEPS = {
     "harsh": ["robot.motor.speed_mismatch=0.08", "robot.ir.noise_counts=30"],
-    "noise": ["robot.ir.noise_counts=8,16,24,32,40,48"],
-    "mismatch": ["robot.motor.speed_mismatch=0,0.04,0.08,0.12,0.16"],
+    "noise": ["robot.ir.noise_counts=8,30,60,90,120"],
+    "mismatch": ["robot.motor.speed_mismatch=0,0.08,0.16,0.24,0.32"],
 }
 
 

@@ -265,9 +265,7 @@ def test_the_axles_side_offset_comes_from_the_array_and_the_encoders():
     for k in range(100):
         turned.add(k * 0.001, 0.0, 0.0, 0.0, k * 0.001)
     turned.held_rad = -math.radians(10.0)  # the line points 10 degrees right
-    assert turned.side_reference(0.099, 0.04)[0] == pytest.approx(
-        -0.04 * math.radians(10.0)
-    )
+    assert turned.side_reference(0.099, 0.04)[0] == pytest.approx(-0.04 * math.radians(10.0))
 
 
 def test_recent_window_keeps_the_last_values_oldest_first():

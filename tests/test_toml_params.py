@@ -72,3 +72,42 @@ def test_a_key_that_moved_to_the_nominal_table_says_where(tmp_path):
     path.write_text("[wheel]\ndiameter_m = 0.0325\n")
     with pytest.raises(ParamsError, match=r"\[wheel\] diameter_m has moved: set nominal"):
         load_robot_params(path)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("[chassis]\nmass_kg = inf\n", "mass_kg: must be a finite number"),
+        ("[chassis]\nmoment_kgm2 = 1e-12\n", "moment_kgm2: must be >= 1e-07"),
+        ("[chassis]\nmass_kg = 2.0\nmoment_kgm2 = 1e-6\n", "too small for mass 2 kg"),
+        ("[ir]\nnoise_counts = -1\n", "noise_counts: must be >= 0"),
+        ("[ir]\ngain_spread = nan\n", "gain_spread: must be a finite number"),
+        ("[ir]\nfootprint_sigma_m = inf\n", "footprint_sigma_m: must be a finite number"),
+        ("[tolerance]\nwheel_base_sd_m = -0.001\n", "wheel_base_sd_m: must be >= 0"),
+        ("[actual]\nwheel_base_m = nan\n", "wheel_base_m: must be a finite number"),
+    ],
+)
+def test_every_robot_number_is_finite_and_in_range(tmp_path, text, message):
+    path = tmp_path / "robot.toml"
+    path.write_text(text)
+    with pytest.raises(ParamsError, match=message):
+        load_robot_params(path)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("junction_duty = nan\n", "junction_duty: must be a finite number"),
+        ("[pid]\nduty = 5\n", "duty: must be > 0 and <= 1, got 5.0"),
+        ("[pid]\nkalman_measurement_sd_m = 0\n", "kalman_measurement_sd_m: must be > 0"),
+        ("[distance]\nspeed_ratio = 0\n", "speed_ratio: must be >= 0.5"),
+        ("[distance]\nodometry_scale = -1\n", "odometry_scale: must be >= 0.5"),
+        ("max_duty_rate_per_s = 0\n", "max_duty_rate_per_s: must be > 0"),
+        ("min_turn_rad = 2.0\nmax_turn_rad = 1.0\n", "min_turn_rad must be below max_turn_rad"),
+    ],
+)
+def test_every_controller_number_is_checked(tmp_path, text, message):
+    path = tmp_path / "controller.toml"
+    path.write_text(text)
+    with pytest.raises(ParamsError, match=message):
+        load_params(MissionParams, path)
