@@ -1,12 +1,19 @@
-"""The floor as a reflectance image: the maze's tape and end zone rasterised.
+"""The floor as an image: the maze's tape and end zone rasterised by area coverage.
 
-Reflectance is 0 (black) .. 1 (white). Pixel (row, col) covers world x in
-[x0 + col*res, x0 + (col+1)*res) and y in (y1 - (row+1)*res, y1 - row*res]: rows run
-south, as images do. All world <-> pixel transforms live in :class:`Floor`.
+Each pixel holds the fraction of its area that tape covers (0..255 in a ``uint8``: the
+floor has two materials, so coverage is all there is to store), computed exactly for the
+axis-aligned tape rectangles: a tape edge or end falls where the maze file puts it to a
+small fraction of a pixel (1 / 510 of one: 0.002 mm at 1 mm pixels), and a 19.05 mm tape is
+19.05 mm wide, not 19 or 20. Reflectance is ``floor + (tape - floor) * coverage``.
+
+Pixel (row, col) covers world x in [x0 + col*res, x0 + (col+1)*res) and y in
+(y1 - (row+1)*res, y1 - row*res]: rows run south, as images do. All world <-> pixel
+transforms live in :class:`Floor`.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -19,14 +26,15 @@ from linefollow_sim.maze.model import Maze
 DEFAULT_RESOLUTION_M = 0.001  # 1 mm per pixel
 DEFAULT_MARGIN_M = 0.15  # floor beyond the maze, room for the robot's body
 DEFAULT_MAX_RASTER_MB = 1024.0
-BYTES_PER_PIXEL = 8  # the reflectance image and its blurred copy, float32 each
+BYTES_PER_PIXEL = 5  # the coverage (uint8) and the blurred reflectance (float32)
+_FULL = 255
 
 
 @dataclass(frozen=True)
 class Floor:
-    """A rasterised maze. ``image[row, col]`` is reflectance (float32, 0..1)."""
+    """A rasterised maze. ``coverage[row, col]``: tape's share of the pixel, 0..255."""
 
-    image: np.ndarray
+    coverage: np.ndarray
     x0_m: float  # world x of the left edge of column 0
     y1_m: float  # world y of the top edge of row 0
     resolution_m: float
@@ -35,12 +43,18 @@ class Floor:
 
     @property
     def shape(self) -> tuple[int, int]:
-        return self.image.shape
+        return (int(self.coverage.shape[0]), int(self.coverage.shape[1]))
+
+    @property
+    def image(self) -> np.ndarray:
+        """Reflectance, float32 0..1 (computed: for renders; the sensors read :meth:`blurred`)."""
+        k = np.float32((self.tape_reflectance - self.floor_reflectance) / _FULL)
+        return np.float32(self.floor_reflectance) + self.coverage.astype(np.float32) * k
 
     @property
     def extent_m(self) -> tuple[float, float, float, float]:
         """(x_min, y_min, x_max, y_max) covered by the image."""
-        rows, cols = self.image.shape
+        rows, cols = self.coverage.shape
         return (
             self.x0_m,
             self.y1_m - rows * self.resolution_m,
@@ -59,19 +73,40 @@ class Floor:
     def reflectance_at(self, x_m: float, y_m: float) -> float:
         """Reflectance of the pixel under a world point (floor outside the image)."""
         col, row = self.world_to_pixel(x_m, y_m)
-        r, c = int(np.floor(row)), int(np.floor(col))
-        if 0 <= r < self.image.shape[0] and 0 <= c < self.image.shape[1]:
-            return float(self.image[r, c])
+        r, c = math.floor(row), math.floor(col)
+        rows, cols = self.coverage.shape
+        if 0 <= r < rows and 0 <= c < cols:
+            share = float(self.coverage[r, c]) / _FULL
+            return self.floor_reflectance + (self.tape_reflectance - self.floor_reflectance) * share
         return self.floor_reflectance
 
     def blurred(self, sigma_m: float) -> np.ndarray:
-        """The image seen through a Gaussian sensor footprint of std ``sigma_m`` (float32)."""
+        """Reflectance seen through a Gaussian sensor footprint of std ``sigma_m`` (float32).
+
+        Built from the coverage in strips of rows, so that only one float32 image of the
+        whole floor exists at a time (the result).
+        """
+        rows, cols = self.coverage.shape
+        out = np.empty((rows, cols), dtype=np.float32)
+        lo = np.float32(self.floor_reflectance)
+        k = np.float32((self.tape_reflectance - self.floor_reflectance) / _FULL)
         if sigma_m <= 0:
-            return self.image.copy()
+            for r0 in range(0, rows, 2048):
+                r1 = min(rows, r0 + 2048)
+                out[r0:r1] = lo + self.coverage[r0:r1].astype(np.float32) * k
+            return out
         sigma_px = sigma_m / self.resolution_m
-        return cv2.GaussianBlur(
-            self.image, (0, 0), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_REPLICATE
-        )
+        pad = int(math.ceil(4 * sigma_px)) + 1
+        strip = max(512, 8 * pad)
+        for r0 in range(0, rows, strip):
+            r1 = min(rows, r0 + strip)
+            a, b = max(0, r0 - pad), min(rows, r1 + pad)
+            part = lo + self.coverage[a:b].astype(np.float32) * k
+            blurred = cv2.GaussianBlur(
+                part, (0, 0), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_REPLICATE
+            )
+            out[r0:r1] = blurred[r0 - a : r1 - a]
+        return out
 
 
 def raster_size(
@@ -99,33 +134,50 @@ def check_raster_budget(
         )
 
 
+def _overlap(lo: float, hi: float, n: int, res: float, origin: float) -> tuple[int, np.ndarray]:
+    """First pixel index and each pixel's covered fraction along one axis for [lo, hi]."""
+    a = (lo - origin) / res
+    b = (hi - origin) / res
+    i0 = max(0, math.floor(a))
+    i1 = min(n, math.ceil(b))
+    if i1 <= i0:
+        return 0, np.zeros(0)
+    idx = np.arange(i0, i1, dtype=np.float64)
+    return i0, np.clip(np.minimum(idx + 1.0, b) - np.maximum(idx, a), 0.0, 1.0)
+
+
 def rasterise(
     maze: Maze,
     resolution_m: float = DEFAULT_RESOLUTION_M,
     margin_m: float = DEFAULT_MARGIN_M,
     max_mb: float = DEFAULT_MAX_RASTER_MB,
 ) -> Floor:
-    """Draw the maze: floor reflectance everywhere, tape along every edge, the end zone.
+    """Draw the maze: tape along every edge, the end zone, by exact area coverage.
 
-    A pixel is tape when its centre lies inside a tape rectangle. Each edge's rectangle
-    runs half a line width past both end points, so corners and junctions are filled and a
-    dead end's tape ends half a width beyond its point. A raster over ``max_mb`` is
-    refused with the figure (ParamsError) before anything is allocated.
+    Each edge's tape is a rectangle that runs half a line width past both end points, so
+    corners and junctions are filled and a dead end's tape ends half a width beyond its
+    point. Where rectangles overlap a pixel the larger coverage counts (exact but at the
+    inner corners of junctions, a few pixels). A raster over ``max_mb`` is refused with the
+    figure (ParamsError) before anything is allocated.
     """
     check_raster_budget(maze, resolution_m, max_mb)
     x_min, y_min, x_max, y_max = maze.bounds_m(margin_m)
     rows, cols = raster_size(maze, resolution_m, margin_m)
-    image = np.full((rows, cols), maze.floor_reflectance, dtype=np.float32)
-    floor = Floor(image, x_min, y_max, resolution_m, maze.floor_reflectance, maze.tape_reflectance)
+    coverage = np.zeros((rows, cols), dtype=np.uint8)
+    floor = Floor(
+        coverage, x_min, y_max, resolution_m, maze.floor_reflectance, maze.tape_reflectance
+    )
     half = maze.line_width_m / 2
 
     def fill_box(xa: float, ya: float, xb: float, yb: float) -> None:
-        # Pixel centres (c + 0.5, r + 0.5) inside [xa, xb] x [ya, yb].
-        ca, ra = floor.world_to_pixel(xa, yb)
-        cb, rb = floor.world_to_pixel(xb, ya)
-        c0, c1 = int(np.ceil(ca - 0.5)), int(np.floor(cb - 0.5)) + 1
-        r0, r1 = int(np.ceil(ra - 0.5)), int(np.floor(rb - 0.5)) + 1
-        image[max(r0, 0) : max(r1, 0), max(c0, 0) : max(c1, 0)] = maze.tape_reflectance
+        c0, fx = _overlap(xa, xb, cols, resolution_m, floor.x0_m)
+        # Rows run south: row r spans y in (y1 - (r+1) res, y1 - r res].
+        r0, fy = _overlap(floor.y1_m - yb, floor.y1_m - ya, rows, resolution_m, 0.0)
+        if not len(fx) or not len(fy):
+            return
+        share = np.rint(np.outer(fy, fx) * _FULL).astype(np.uint8)
+        view = coverage[r0 : r0 + len(fy), c0 : c0 + len(fx)]
+        np.maximum(view, share, out=view)
 
     for a, b in maze.edges:
         (xa, ya), (xb, yb) = maze.points[a], maze.points[b]

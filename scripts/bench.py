@@ -37,7 +37,7 @@ wall = time.perf_counter() - t0
 print(json.dumps({
     "junctions": junction_count(maze), "points": len(maze.points), "status": result.status,
     "sim_s": result.sim_time_s, "wall_s": wall, "steps_per_s": result.steps / wall,
-    "raster_mpx": floor.image.size / 1e6,
+    "raster_mpx": floor.coverage.size / 1e6,
     "max_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
 }))
 """

@@ -91,7 +91,7 @@ def test_a_maze_too_large_to_raster_is_refused_with_the_figure(write_maze, capsy
     )
     assert main(["run", str(path), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
-    assert "the floor raster would take 3,3" in err and "MB" in err and "budget" in err
+    assert "the floor raster would take 2,0" in err and "MB" in err and "budget" in err
 
 
 def test_ctrl_c_ends_cleanly(monkeypatch, capsys, tmp_path):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from linefollow_sim.floor import rasterise
@@ -85,3 +86,59 @@ def test_blur_keeps_the_tape_centre_dark_and_softens_the_edge(fig2):
     assert blurred[r, c] < 0.1
     edge_c = int(floor.world_to_pixel(x + maze.line_width_m / 2, y)[0])
     assert 0.2 < blurred[r, edge_c] < 0.7
+
+
+def _line(length_cm: float, x_cm: float = 0.0, width_cm: float = 1.905) -> object:
+    from linefollow_sim.maze.format import maze_from_mapping
+
+    return maze_from_mapping(
+        {
+            "name": "line",
+            "start": "S",
+            "goal": "F",
+            "line_width": width_cm,
+            "edges": [["S", "A"], ["A", "F"]],
+            "points": {"S": [x_cm, 0], "A": [x_cm, length_cm], "F": [x_cm + 40, length_cm]},
+        }
+    )
+
+
+@pytest.mark.parametrize("x_cm", [0.0, 0.0137, 0.05, 0.0731])
+def test_tape_is_as_wide_as_the_file_says_wherever_it_lies(x_cm):
+    """Area coverage: across the tape the coverage sums to the line width (3/4 inch:
+    19.05 mm, not 19 or 20), and its centroid is the tape's centre, to far under 0.1 mm."""
+    maze = _line(30.0, x_cm)
+    floor = rasterise(maze)
+    res = floor.resolution_m
+    _, row = floor.world_to_pixel(0.0, 0.15)
+    across = floor.coverage[int(row)].astype(float) / 255
+    width = across.sum() * res
+    assert width == pytest.approx(0.01905, abs=2e-6)
+    centres = floor.x0_m + (np.arange(across.size) + 0.5) * res
+    centre = (across * centres).sum() / across.sum()
+    assert centre == pytest.approx(x_cm / 100, abs=2e-6)
+
+
+@pytest.mark.parametrize("length_cm", [8.0, 10.03, 14.0, 30.011])
+def test_the_tape_of_a_line_is_exactly_as_long_as_the_file_says(length_cm):
+    """A calibration line's tape runs half a width past both of its points: the coverage
+    summed along the tape's axis is its length plus one width, to 0.004 mm (the uint8
+    coverage of its two end pixels)."""
+    from linefollow_sim.experiments.distance import line_maze
+
+    maze = line_maze(length_cm / 100)
+    floor = rasterise(maze)
+    col, _ = floor.world_to_pixel(0.0, 0.0)
+    along = floor.coverage[:, int(col)].astype(float) / 255
+    assert along.sum() * floor.resolution_m == pytest.approx(
+        length_cm / 100 + maze.line_width_m, abs=4.5e-6
+    )
+
+
+def test_reflectance_mixes_floor_and_tape_by_coverage():
+    maze = _line(30.0, 0.05)  # the tape's edge lies in the middle of a pixel
+    floor = rasterise(maze)
+    edge_x = 0.0005 + 0.01905 / 2
+    value = floor.reflectance_at(edge_x, 0.15)
+    assert maze.tape_reflectance < value < maze.floor_reflectance
+    assert floor.image.dtype == np.float32 and floor.coverage.dtype == np.uint8

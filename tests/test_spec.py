@@ -78,13 +78,20 @@ def test_the_firmware_is_told_the_nominal_figures_never_the_truth():
 
 
 def test_wheels_3_percent_larger_than_nominal_make_odometry_read_3_percent_short():
+    """Counted over the difference of two lines, so the tape ends' detection cancels."""
     mission = MissionParams()
-    exact = measure_line(0.6, 1, exact_robot(), mission)
     big = 0.032 * 1.03
-    robot = exact_robot(actual=ActualParams(left_wheel_diameter_m=big, right_wheel_diameter_m=big))
-    large = measure_line(0.6, 1, robot, mission)
-    assert exact.raw_m == pytest.approx(0.6, rel=0.01)
-    assert large.raw_m / exact.raw_m == pytest.approx(1 / 1.03, rel=0.003)
+    large_robot = exact_robot(
+        actual=ActualParams(left_wheel_diameter_m=big, right_wheel_diameter_m=big)
+    )
+
+    def counted_per_metre(robot: RobotParams) -> float:
+        short, long = (measure_line(length, 1, robot, mission).raw_m for length in (0.3, 1.2))
+        return (long - short) / 0.9
+
+    exact = counted_per_metre(exact_robot())
+    assert exact == pytest.approx(1.0, rel=0.005)
+    assert counted_per_metre(large_robot) / exact == pytest.approx(1 / 1.03, rel=0.002)
 
 
 def test_manufacturing_spread_is_drawn_per_seed_and_realistic():
