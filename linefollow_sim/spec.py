@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import math
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -78,6 +79,24 @@ class SimParams:
             "hi": 10.0,
         },
     )
+    start_lateral_m: float = field(
+        default=0.0,
+        metadata={
+            "unit": "m",
+            "doc": "placement: the axle's offset from the start point, left of the line +",
+            "lo": -0.02,
+            "hi": 0.02,
+        },
+    )
+    start_heading_rad: float = field(
+        default=0.0,
+        metadata={
+            "unit": "rad",
+            "doc": "placement: the robot's heading off the start edge, anticlockwise +",
+            "lo": -0.35,
+            "hi": 0.35,
+        },
+    )
     fast_run: bool = field(
         default=True,
         metadata={"doc": "when the firmware waits for the start, put it back and press the button"},
@@ -89,6 +108,17 @@ class SimParams:
         check_fields(self)
         if self.control_period_s < self.dt_s:
             raise ValueError("control_period_s must be at least dt_s")
+
+    def placed(self, pose: tuple[float, float, float]) -> tuple[float, float, float]:
+        """Where a person puts the robot for the start ``pose`` (x_m, y_m, heading_rad):
+        ``start_lateral_m`` to its left, turned by ``start_heading_rad``."""
+        x, y, heading = pose
+        lat = self.start_lateral_m
+        return (
+            x - lat * math.sin(heading),
+            y + lat * math.cos(heading),
+            heading + (self.start_heading_rad),
+        )
 
 
 @dataclass(frozen=True, slots=True)

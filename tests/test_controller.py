@@ -11,6 +11,8 @@ from linefollow_sim.controller.contract import Frame, RobotGeometry
 from linefollow_sim.controller.follow import (
     BangBangFollower,
     BangBangParams,
+    PaperFollower,
+    PaperParams,
     PidFollower,
     PidParams,
 )
@@ -114,6 +116,47 @@ def test_odometry_straight_and_in_place_rotation():
     odo.update(_frame(0.5 - quarter, 0.5 + quarter))
     assert odo.rotation_rad == pytest.approx(math.pi / 2, abs=0.01)
     assert odo.heading_rad == pytest.approx(math.pi, abs=0.01)
+
+
+def test_odometry_umbmark_corrections_scale_the_heading_not_the_raw_wheels():
+    """E_b: a true base 2 % wider turns the robot 2 % less for the same counts; E_d: the
+    right wheel larger by 1 % bends a 'straight' run, the raw distances stay the encoders'."""
+    quarter = math.pi / 2 * G.wheel_base_m / 2
+    wide = Odometry(G, wheel_base_scale=1.02)
+    wide.update(_frame(0.0, 0.0))
+    wide.update(_frame(-quarter, quarter))
+    assert wide.rotation_rad == pytest.approx(math.pi / 2 / 1.02, abs=0.005)
+    assert wide.heading_rad - math.pi / 2 == pytest.approx(wide.rotation_rad)
+    bent = Odometry(G, wheel_ratio=1.01)
+    bent.update(_frame(0.0, 0.0))
+    for k in range(1, 101):
+        bent.update(_frame(0.005 * k, 0.005 * k))
+    assert bent.left_m == bent.right_m == pytest.approx(0.5, abs=G.metres_per_count)
+    # The right wheel really covers 1 % more than the left: an arc to the left.
+    assert bent.rotation_rad == pytest.approx(0.5 * 2 * 0.01 / 2.01 / G.wheel_base_m, rel=0.02)
+    assert bent.x_m < 0
+
+
+def test_paper_follower_stops_pivots_on_the_inner_wheel_and_goes():
+    p = PaperParams(duty=0.4, h_m=0.005, theta_rad=math.radians(10), brake_s=0.02)
+    f = PaperFollower(p)
+    odo = Odometry(G)
+    odo.update(_frame(0.0, 0.0))
+    assert f.command(0.001, 0.0, odo) == (0.4, 0.4)  # within h: straight on
+    # The line 6 mm to the left: brake (duty ramps down), counted as a left rotation.
+    assert f.command(0.006, 0.002, odo) == (0.4, 0.4)
+    assert f.left_turns == 1
+    left, right = f.command(0.006, 0.012, odo)
+    assert 0 < left == right < 0.4
+    # Standing still (no count for still_s) after the ramp: the pivot, left wheel braked.
+    left, right = f.command(0.006, 0.05, odo)
+    assert left == 0.0 and right == p.pivot_duty
+    # The right wheel swings round: cut once the angle, less the learnt lead, is reached.
+    arc = G.wheel_base_m * math.radians(10)
+    odo.update(_frame(0.0, arc, 0.1))
+    assert f.command(0.0, 0.1, odo) == (0.0, 0.0)
+    assert f.command(0.0, 0.2, odo) == (0.4, 0.4)  # still again: recorded, and go
+    assert f.rotations == [(1, 0.0, pytest.approx(arc, abs=G.metres_per_count))]
 
 
 def test_bangbang_rotates_towards_the_line_by_theta_then_goes_straight():

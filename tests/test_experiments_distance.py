@@ -1,22 +1,34 @@
-"""The Table I experiment and the calibrate command, on short real runs."""
+"""The Table I experiment, UMBmark and the calibrate command, on short real runs."""
 
 from __future__ import annotations
 
 import json
+import math
 import tomllib
 
+import numpy as np
 import pytest
 
 from linefollow_sim.cli import main
 from linefollow_sim.controller.distance import DistanceCalibration
 from linefollow_sim.controller.mission import MissionParams
+from linefollow_sim.errors import ParamsError
 from linefollow_sim.experiments.distance import (
+    Lap,
+    Placement,
     distance_table,
     free_run_speed_ratio,
     line_maze,
+    line_spec,
     measure_line,
+    robot_instance,
+    square_maze,
+    umbmark,
+    umbmark_fit,
 )
-from linefollow_sim.robot.params import MotorParams, RobotParams
+from linefollow_sim.robot.params import ActualParams, MotorParams, RobotParams, load_robot_params
+from linefollow_sim.sim.loop import simulate
+from tests.conftest import exact_robot
 
 
 def test_free_run_speed_ratio_is_the_motor_mismatch():
@@ -35,64 +47,129 @@ def test_a_calibration_line_gives_one_segment_with_the_zigzag_in_it():
     assert seg.raw_m > length
 
 
-def test_on_a_short_run_odometry_beats_raw_encoder_distance():
-    # Uncalibrated but for the end-of-tape lag: both see the same segments.
-    mission = MissionParams(follower="bangbang")
-    result = distance_table((0.3, 0.5), 2, RobotParams(), mission)
+def test_the_paper_follower_pivots_on_its_braked_inner_wheel_by_theta():
+    """Fig. 5 literally: the inner wheel covers nothing (K = -F_C), each rotation turns by
+    theta once the follower has learnt how far it coasts after the cut."""
+    mission = MissionParams(follower="paper")
+    seg = measure_line(0.9, 4, exact_robot(), mission, (0.001, math.radians(3)))
+    rotations = [(dl, dr, +1) for dl, dr in seg.left_rotations] + [
+        (dl, dr, -1) for dl, dr in seg.right_rotations
+    ]
+    assert len(rotations) >= 3
+    base = 0.085
+    for dl, dr, side in rotations:
+        inner, outer = (dl, dr) if side > 0 else (dr, dl)
+        assert abs(inner) < 0.0006  # a count or two of creep at most
+        assert outer > 0.005
+    angles = sorted(abs(dr - dl) / base for dl, dr, _ in rotations)
+    median = angles[len(angles) // 2]
+    assert median == pytest.approx(mission.paper.theta_rad, rel=0.25)
+
+
+def test_a_placement_moves_and_turns_the_robot_on_the_start():
+    mission = MissionParams(follower="paper")
+    spec = line_spec(0.2, 0, exact_robot(), mission, (0.002, math.radians(3)))
+    log = simulate(spec).log
+    # Heading north, left is -x.
+    assert log.x_m[0] == pytest.approx(-0.002, abs=1e-6)
+    assert log.heading_rad[0] == pytest.approx(math.pi / 2 + math.radians(3), abs=1e-6)
+    with pytest.raises(ParamsError, match="placement spreads"):
+        Placement(heading_rad=1.0)
+
+
+def test_a_robot_off_the_line_is_one_draw_of_its_tolerances():
+    robot = robot_instance(RobotParams(), 7)
+    again = robot_instance(RobotParams(), 7)
+    assert robot == again
+    actual = robot.actual
+    assert actual.left_wheel_diameter_m != actual.right_wheel_diameter_m
+    assert abs(actual.wheel_base_m - 0.085) < 0.005
+    # Pinned figures stay.
+    pinned = robot_instance(RobotParams(actual=ActualParams(wheel_base_m=0.09)), 7)
+    assert pinned.actual.wheel_base_m == 0.09
+
+
+def test_umbmark_fit_recovers_e_d_and_e_b_from_exact_laps():
+    base, e_d, e_b, wheels = 0.085, 1.004, 0.985, 2 * 3.2
+    d = (e_d - 1) / (e_d + 1)
+
+    def believed(sign: float) -> float:  # B psi + d S = +-2 pi E_b B
+        return (sign * 2 * math.pi * e_b * base - d * wheels) / base
+
+    ccw = [Lap(believed(1.0), wheels)] * 2
+    cw = [Lap(believed(-1.0), wheels)] * 2
+    fit_d, fit_b = umbmark_fit(ccw, cw, base)
+    assert fit_d == pytest.approx(e_d, rel=1e-9)
+    assert fit_b == pytest.approx(e_b, rel=1e-9)
+    with pytest.raises(ParamsError, match="each way"):
+        umbmark_fit(ccw, [], base)
+
+
+def test_the_square_is_a_closed_loop_run_both_ways():
+    ccw, cw = square_maze(0.8, clockwise=False), square_maze(0.8, clockwise=True)
+    assert ccw.start_pose()[2] == pytest.approx(0.0)  # east: anticlockwise round
+    assert cw.start_pose()[2] == pytest.approx(math.pi)
+    assert all(len(ccw.neighbours(p)) == 2 for p in ccw.points)
+
+
+def test_umbmark_on_tape_finds_a_robot_s_unequal_wheels_and_base():
+    robot = exact_robot(
+        actual=ActualParams(
+            left_wheel_diameter_m=0.032, right_wheel_diameter_m=0.032 * 1.006, wheel_base_m=0.083
+        )
+    )
+    fit = umbmark(robot, MissionParams(follower="pid"), runs=1)
+    assert fit["laps"] == 8
+    assert fit["wheel_ratio"] == pytest.approx(1.006, abs=0.0006)
+    # The effective base: the true one, plus what the turns' tyre scrub makes of it.
+    assert fit["wheel_base_scale"] == pytest.approx(0.083 / 0.085, abs=0.005)
+
+
+def test_the_table_pools_fresh_placements_and_reports_every_estimator():
+    mission = MissionParams(follower="paper")
+    result = distance_table((0.1, 0.3), 3, RobotParams(), mission, robots=1, robot_seed=2)
+    assert result["n_per_cell"] == 3 and result["robots"] == 1
+    row = result["rows"][0]
+    keys = {"raw", "raw_left", "raw_right", "raw_scaled", "eq1", "eq2", "eq7", "eq8"}
+    assert set(row["estimates"]) >= keys | {"eq_mean", "odometry"}
+    cell = row["estimates"]["raw"]
+    assert cell["n"] == 3 and len(cell["values_cm"]) == 3
+    assert cell["sd_cm"] > 0  # every trial a different placement and seed
+    assert len(set(cell["values_cm"])) == 3
+    calibrated = result["robot_instances"][0]["calibration"]
+    assert calibrated["wheel_ratio"] != 1.0 and calibrated["raw_scale"] != 1.0
     err = result["mean_abs_error_pct"]
     assert err["odometry"] < err["raw"]
-    assert 0.2 < err["raw"] < 3.0  # the zigzag's excess, of the paper's order
-    row = result["rows"][0]
-    for key in ("actual_cm", "raw_cm", "eq2_cm", "eq8_cm", "odometry_cm", "raw_sd_cm"):
-        assert key in row
+    assert result["table_i_mean_abs_error_pct"]["raw"] > 0
 
 
 def test_calibrate_then_distance_table_commands(tmp_path, capsys):
-    cal_path = tmp_path / "cal.toml"
-    assert (
-        main(
-            [
-                "calibrate",
-                "--follower",
-                "pid",
-                "--lengths",
-                "20,40,60",
-                "--trials",
-                "1",
-                "--out",
-                str(cal_path),
-            ]
-        )
-        == 0
-    )
+    cal_path, robot_path = tmp_path / "cal.toml", tmp_path / "robot.toml"
+    args = ["calibrate", "--follower", "pid", "--lengths", "20,40,60", "--trials", "1"]
+    args += ["--square-runs", "1", "--out", str(cal_path), "--robot-out", str(robot_path)]
+    assert main(args) == 0
     data = tomllib.loads(cal_path.read_text())
     assert set(data) == {p.name for p in DistanceCalibration.FIELDS}
     assert 0.98 < data["odometry_scale"] < 1.02 and 1.0 < data["speed_ratio"] < 1.06
+    assert data["wheel_ratio"] != 1.0
+    robot = load_robot_params(robot_path)
+    assert robot.actual.left_wheel_diameter_m is not None  # the calibrated robot, pinned
     out_json = tmp_path / "table.json"
-    assert (
-        main(
-            [
-                "distance-table",
-                "--follower",
-                "pid",
-                "--lengths",
-                "25,45",
-                "--trials",
-                "2",
-                "--calibration",
-                str(cal_path),
-                "--json",
-                str(out_json),
-            ]
-        )
-        == 0
-    )
+    args = ["distance-table", "--follower", "pid", "--lengths", "25,45", "--trials", "2"]
+    args += ["--robot", str(robot_path), "--calibration", str(cal_path), "--json", str(out_json)]
+    assert main(args) == 0
     text = capsys.readouterr().out
-    assert "Actual length" in text and "Length from eq. (8)" in text
+    assert "Actual length" in text and "Eq. (8), left wheel" in text
     table = json.loads(out_json.read_text())
     assert [r["actual_cm"] for r in table["rows"]] == [25.0, 45.0]
-    assert set(table["mean_abs_error_pct"]) >= {"raw", "eq2", "eq8", "odometry"}
-    assert table["calibration"]["odometry_scale"] == pytest.approx(data["odometry_scale"])
+    assert set(table["mean_abs_error_pct"]) >= {"raw", "eq2", "eq8", "eq_mean", "odometry"}
+    assert table["robot_instances"][0]["calibration"]["odometry_scale"] == pytest.approx(
+        data["odometry_scale"]
+    )
+    # One robot's calibration cannot serve a fleet.
+    args = ["distance-table", "--calibration", str(cal_path), "--robots", "2"]
+    assert main(args) == 2
+    assert "--robots 0" in capsys.readouterr().err
 
 
 def test_bad_lengths_are_a_usage_error(capsys):
@@ -100,3 +177,15 @@ def test_bad_lengths_are_a_usage_error(capsys):
         main(["distance-table", "--lengths", "10,abc"])
     assert info.value.code == 2
     assert "argument --lengths: expected a number, got 'abc'" in capsys.readouterr().err
+
+
+def test_trial_placements_never_repeat_between_calibration_and_table():
+    """The streams are apart: no table start is a calibration start."""
+    from linefollow_sim.experiments import distance as d
+
+    cal = np.random.default_rng([d.CALIBRATION_SEED_BASE, d._CALIBRATION_PLACEMENTS, 0])
+    table = np.random.default_rng([d.CALIBRATION_SEED_BASE, d._TABLE_PLACEMENTS, 0])
+    place = Placement()
+    a = {place.draw(cal) for _ in range(50)}
+    b = {place.draw(table) for _ in range(50)}
+    assert not a & b

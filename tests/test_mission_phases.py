@@ -107,8 +107,9 @@ def test_follow_turns_round_where_the_tape_ends():
     assert m.phase == "stop" and m.stopping.pending == BACK
     event = m.junctions[-1]
     assert event.kind == "dead_end"
-    # The dead end's point: half a tape before where the tape ended, an offset ahead.
-    expected = 0.40 - s + 0.001 + G.sensor_offset_m - 0.019 / 2 - 0.003
+    # The dead end's point: half a tape before where the tape ended, an offset ahead (no
+    # analog readings were traced: where the array lost the tape, uncalibrated).
+    expected = 0.40 - s + 0.001 + G.sensor_offset_m - 0.019 / 2
     assert event.ahead_m == pytest.approx(expected, abs=1e-9)
 
 

@@ -25,9 +25,16 @@ Equations, as functions named by number:
 - (8) left:  ``D = [(N_R + N_L - 1) X_2h + X_h + D_D] C_L + F_LL N_R``
 
 where ``W_lin`` is the bracket of (1)/(2). With no rotation on a segment, (6)-(8) reduce to
-the single arc ``D = R sin(W_lin / R) C``. Beyond the paper, ``odometry``: dead reckoning
-from both encoders (heading from the count difference), the displacement projected on the
-segment's direction, estimated by the chord itself.
+the single arc ``D = R sin(W_lin / R) C``.
+
+Estimators (:data:`ESTIMATORS`): ``raw`` (the mean of both wheels' encoder distances, the
+paper's "length from wheel encoder"), ``raw_left``/``raw_right`` (each wheel's),
+``eq1``/``eq8`` (left wheel), ``eq2``/``eq7`` (right wheel), and beyond the paper:
+``eq_mean`` (the mean of eqs. 7 and 8: a single wheel's travel along the line differs from
+the robot's by (B/2)(sin d_start - sin d_end) for headings d off the line, which the mean
+cancels), ``raw_scaled`` (raw times one fitted scale: what calibration alone buys) and
+``odometry`` (dead reckoning from both encoders, heading from the count difference, the
+length of the displacement from one point to the next, times a fitted scale).
 
 Plain Python and ``math``: this runs on the robot.
 """
@@ -38,7 +45,18 @@ from linefollow_sim.controller.directions import length
 from linefollow_sim.controller.params import Param, Params
 from linefollow_sim.controller.segments import Segment
 
-ESTIMATORS = ("raw", "eq1", "eq2", "eq7", "eq8", "odometry")
+ESTIMATORS = (
+    "raw",
+    "raw_left",
+    "raw_right",
+    "raw_scaled",
+    "eq1",
+    "eq2",
+    "eq7",
+    "eq8",
+    "eq_mean",
+    "odometry",
+)
 
 
 class DistanceCalibration(Params):
@@ -89,11 +107,43 @@ class DistanceCalibration(Params):
         Param("wheel_base_m", 0.085, "m", "B, for R by eq. (3)", lo=0.01, hi=1.0),
         Param(
             "tape_end_lag_m",
-            0.003,
+            0.0,
             "m",
-            "how far past a tape's end the array reports it",
+            "how far past a tape's end the array reports it (calibrated)",
             lo=-0.05,
             hi=0.05,
+        ),
+        Param(
+            "creep_lag_s",
+            0.0,
+            "s",
+            "a moving robot's encoders lead the ground by this times its speed",
+            lo=-0.1,
+            hi=0.1,
+        ),
+        Param(
+            "wheel_ratio",
+            1.0,
+            "",
+            "UMBmark E_d: right wheel diameter over left, for the odometry's heading",
+            lo=0.8,
+            hi=1.25,
+        ),
+        Param(
+            "wheel_base_scale",
+            1.0,
+            "",
+            "UMBmark E_b: true wheel base over nominal, for the odometry's heading",
+            lo=0.8,
+            hi=1.25,
+        ),
+        Param(
+            "raw_scale",
+            1.0,
+            "",
+            "true distance per raw encoder distance (the calibration-only baseline)",
+            lo=0.5,
+            hi=2.0,
         ),
         # Tyre creep under the rolling drag makes the wheels turn a little more than the
         # ground moves (0.1-0.2 %).
@@ -117,6 +167,10 @@ class DistanceCalibration(Params):
     speed_ratio: float
     wheel_base_m: float
     tape_end_lag_m: float
+    creep_lag_s: float
+    wheel_ratio: float
+    wheel_base_scale: float
+    raw_scale: float
     odometry_scale: float
 
     def radii_m(self) -> tuple:
@@ -221,6 +275,14 @@ def estimate_m(segment: Segment, estimator: str, cal: DistanceCalibration) -> fl
     wl, wr, n_r, n_l = segment.left_m, segment.right_m, segment.n_right, segment.n_left
     if estimator == "raw":
         return segment.raw_m
+    if estimator == "raw_left":
+        return wl
+    if estimator == "raw_right":
+        return wr
+    if estimator == "raw_scaled":
+        return cal.raw_scale * segment.raw_m
+    if estimator == "eq_mean":  # beyond the paper: the two wheels' arcs averaged
+        return 0.5 * (eq7_right_m(wr, n_r, n_l, cal) + eq8_left_m(wl, n_r, n_l, cal))
     if estimator == "eq1":
         return eq1_left_m(wl, n_r, n_l, cal)
     if estimator == "eq2":

@@ -1,4 +1,4 @@
-"""Line followers: the paper's bang-bang conditional rotation, and PID.
+"""Line followers: the paper's conditional rotation (literal, and a rolling variant), and PID.
 
 Both map the line's lateral offset (m, left positive) to motor duties while the robot is
 on a plain stretch of line; the mission decides when they are in charge.
@@ -60,6 +60,87 @@ class BangBangParams(Params):
     h_m: float
     theta_rad: float
     inner_ratio: float
+    retrigger_m: float
+
+
+class PaperParams(Params):
+    """The paper's Section V follower as its Fig. 4 and 5 draw it: stop, rotate, go.
+
+    The robot drives straight until the line is ``h_m`` off the array's centre; then it
+    brakes to a stop, pivots by ``theta_rad`` towards the line on its braked inner wheel
+    (the outer wheel at ``pivot_duty``), stops again and drives straight on. Each rotation
+    counts as one corrective turn (N_R or N_L) and is measured from standstill to
+    standstill, so F_C is the outer wheel's arc and the inner wheel covers nothing
+    (K = -F_C): the paper's model exactly.
+    """
+
+    FIELDS = (
+        Param(
+            "duty", 0.4, "duty", "both wheels while driving straight", lo=0.0, hi=1.0, lo_open=True
+        ),
+        Param(
+            "h_m",
+            0.005,
+            "m",
+            "h: line offset that triggers a rotation",
+            lo=0.0,
+            hi=0.05,
+            lo_open=True,
+        ),
+        Param(
+            "theta_rad",
+            math.radians(10.0),
+            "rad",
+            "theta: the conditional rotation's angle",
+            lo=0.0,
+            hi=math.pi / 2,
+            lo_open=True,
+        ),
+        Param(
+            "pivot_duty",
+            0.3,
+            "duty",
+            "the outer wheel during a rotation",
+            lo=0.0,
+            hi=1.0,
+            lo_open=True,
+        ),
+        # Duty 0 at once short-brakes a wheel at 40 % duty with twice the force its tyre
+        # can hold: it skids, and the robot slides on millimetres its encoders never count.
+        Param(
+            "brake_s",
+            0.1,
+            "s",
+            "ramp a stop's duty down over this long, within the tyres' grip",
+            lo=0.0,
+            hi=2.0,
+        ),
+        # One encoder count is 0.28 mm on a 3pi+: no count in 30 ms is below 1 cm/s.
+        Param(
+            "still_s",
+            0.03,
+            "s",
+            "no encoder count for this long: the robot stands still",
+            lo=0.002,
+            hi=1.0,
+        ),
+        Param("max_stop_s", 0.5, "s", "longest wait for a stop", lo=0.01, hi=5.0),
+        Param(
+            "retrigger_m",
+            0.02,
+            "m",
+            "travel before a second rotation to the same side",
+            lo=0.0,
+            hi=1.0,
+        ),
+    )
+    duty: float
+    h_m: float
+    theta_rad: float
+    pivot_duty: float
+    brake_s: float
+    still_s: float
+    max_stop_s: float
     retrigger_m: float
 
 
@@ -154,6 +235,100 @@ class BangBangFollower:
             else:
                 self.right_turns += 1
             return self.command(offset_m, t_s, odo)
+        return p.duty, p.duty
+
+
+_DRIVE, _BRAKE_IN, _PIVOT, _BRAKE_OUT = 0, 1, 2, 3
+
+
+class PaperFollower:
+    """Stop, pivot on the braked inner wheel by theta, stop, go (see :class:`PaperParams`).
+
+    Counts corrective right and left turns and records each rotation's wheel distances,
+    standstill to standstill: ``(side, left m, right m)``, side +1 left, -1 right.
+    """
+
+    def __init__(self, params: PaperParams) -> None:
+        self.p = params
+        self.right_turns = 0  # N_R
+        self.left_turns = 0  # N_L
+        self.rotations: list = []
+        self.reset()
+
+    def reset(self) -> None:
+        # An interrupted rotation stays counted (N_R, N_L) but is not measured.
+        self._state = _DRIVE
+        self._side = 0
+        self._last_side = 0
+        self._last_turn_m = -1.0
+        self._since_t = 0.0  # when the present stop began
+        self._wheels = (0.0, 0.0)  # the wheels' distances at the last count change
+        self._moved_t = 0.0  # when a wheel last counted
+        self._turn_start = (0.0, 0.0, 0.0)  # left m, right m, rotation rad at the pivot's start
+        # How early to cut the pivot: what the last ones turned on after the cut (a third of
+        # theta until one has been measured).
+        self._lead_rad = self.p.theta_rad / 3
+
+    def _braking(self, t_s: float, duties: tuple) -> tuple:
+        """The duties ramped down from ``duties`` over ``brake_s`` since the stop began."""
+        p = self.p
+        left = 1.0 - (t_s - self._since_t) / p.brake_s if p.brake_s > 0 else 0.0
+        if left <= 0.0:
+            return 0.0, 0.0
+        return duties[0] * left, duties[1] * left
+
+    def _still(self, t_s: float, odo: Odometry) -> bool:
+        """No encoder count on either wheel for ``still_s`` (or waited ``max_stop_s``)."""
+        wheels = (odo.left_m, odo.right_m)
+        if wheels != self._wheels:
+            self._wheels = wheels
+            self._moved_t = t_s
+        p = self.p
+        return t_s - self._moved_t >= p.still_s or t_s - self._since_t >= p.max_stop_s
+
+    def _stop(self, state: int, t_s: float, odo: Odometry, duties: tuple) -> tuple:
+        self._state = state
+        self._since_t = t_s
+        self._wheels = (odo.left_m, odo.right_m)
+        self._moved_t = t_s
+        return duties
+
+    def command(self, offset_m: float, t_s: float, odo: Odometry) -> tuple:
+        p = self.p
+        state = self._state
+        if state == _BRAKE_IN:
+            if not self._still(t_s, odo) or t_s - self._since_t < p.brake_s:
+                return self._braking(t_s, (p.duty, p.duty))
+            self._state = state = _PIVOT
+            self._turn_start = (odo.left_m, odo.right_m, odo.rotation_rad)
+        if state == _PIVOT:
+            remaining = p.theta_rad - (odo.rotation_rad - self._turn_start[2]) * self._side
+            if remaining > self._lead_rad:
+                # The inner wheel braked (duty 0 shorts its motor), the outer one drives,
+                # slowing over the last half of the angle so that it stops where it should
+                # (and its tyre does not skid as it stops).
+                duty = p.pivot_duty * max(0.25, min(1.0, 2.0 * remaining / p.theta_rad))
+                return (0.0, duty) if self._side > 0 else (duty, 0.0)
+            return self._stop(_BRAKE_OUT, t_s, odo, (0.0, 0.0))
+        if state == _BRAKE_OUT:
+            if not self._still(t_s, odo):
+                return 0.0, 0.0  # slowed already: braking now does not skid
+            left0, right0, rot0 = self._turn_start
+            self.rotations.append((self._side, odo.left_m - left0, odo.right_m - right0))
+            # The robot turns on while it brakes: cut the next pivot that much earlier.
+            over = (odo.rotation_rad - rot0) * self._side - p.theta_rad
+            self._lead_rad = max(0.0, min(0.9 * p.theta_rad, self._lead_rad + 0.5 * over))
+            self._state = _DRIVE
+        side = 1 if offset_m >= p.h_m else (-1 if offset_m <= -p.h_m else 0)
+        if side and (side != self._last_side or odo.distance_m - self._last_turn_m > p.retrigger_m):
+            self._side = side
+            self._last_side = side
+            self._last_turn_m = odo.distance_m
+            if side > 0:
+                self.left_turns += 1
+            else:
+                self.right_turns += 1
+            return self._stop(_BRAKE_IN, t_s, odo, (p.duty, p.duty))
         return p.duty, p.duty
 
 

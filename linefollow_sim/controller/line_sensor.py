@@ -14,6 +14,8 @@ from each sensor's measured noise so that a noisy ADC neither invents tape nor f
   left a dead band of +-2.5 mm, where the follower got no correction and the motor
   mismatch parked the robot at one edge of it); taking the floor off keeps the position
   continuous as a sensor's reading rises through it;
+- ``darkness``: the sum of all calibrated readings, unclipped, which falls smoothly as a
+  tape's end passes under the array (see :mod:`linefollow_sim.controller.tape_end`);
 - a sensor is dark above ``DARK_THRESHOLD`` plus a hysteresis of two noise deviations,
   and stays dark until it falls below ``DARK_THRESHOLD`` less the same: a symmetric band,
   so the midpoint of a crossing (the junction centre) does not move.
@@ -38,6 +40,8 @@ class LineSensor:
         self._floor: list = []
         self._dark_on: list = []
         self._dark_off: list = []
+        # The sum of the calibrated readings, not clipped: how much tape the array sees.
+        self.darkness = 0.0
 
     def _tune(self, scale: list) -> None:
         """Thresholds per sensor from its noise, in calibrated units."""
@@ -73,8 +77,10 @@ class LineSensor:
             self._dark_off,
         )
         seen = False
+        darkness = 0.0
         for i, (v, lo, k, y) in enumerate(zip(raw, cal.minimum, scale, self._lateral)):
             c = (v - lo) * k
+            darkness += c
             if c > 1000.0:
                 c = 1000.0
             if c > floor[i]:
@@ -87,6 +93,7 @@ class LineSensor:
                 mask |= bit
             bit <<= 1
         self._mask = mask
+        self.darkness = darkness
         return mask, (moment / total if seen else None)
 
 

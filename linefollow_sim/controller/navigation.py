@@ -210,16 +210,20 @@ class HandRuleNavigator(Navigator):
 
 
 class StopAtFirstDeadEnd(Navigator):
-    """For measuring one line: follow it (and its corners) and stop where it ends."""
+    """For measuring one line: follow it (and its corners) and stop where it ends, or at
+    the ``stop_at_point``-th point (a closed course, such as UMBmark's square, has no end)."""
 
     name = "measure-line"
 
-    def __init__(self) -> None:
+    def __init__(self, stop_at_point: int = 0) -> None:
         self.failure = ""
         self.failure_reason = ""
+        self.stop_at_point = stop_at_point
+        self.points = 0
 
     def choose(self, ways: frozenset, at: Arrival) -> str:
-        if not ways or at.goal:
+        self.points += 1
+        if not ways or at.goal or self.points == self.stop_at_point:
             return STOP_HERE
         if len(ways) == 1:
             return single_way(ways)

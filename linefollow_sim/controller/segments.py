@@ -17,7 +17,7 @@ from linefollow_sim.controller.vocab import EXPLORE
 
 START = -1  # the start event index: the start point
 
-_NUMBERS = ("left_m", "right_m", "n_right", "n_left", "dx_m", "dy_m", "axis_rad")
+_NUMBERS = ("left_m", "right_m", "n_right", "n_left", "dx_m", "dy_m", "axis_rad", "end_mps")
 
 
 class Segment:
@@ -34,6 +34,7 @@ class Segment:
         "dx_m",  # odometry displacement, start point to end point
         "dy_m",
         "axis_rad",  # mean odometry heading over the segment, distance-weighted
+        "end_mps",  # the robot's speed where it met the end point (0 if not measured)
         # Wheel distances (left, right) of each corrective rotation on the segment, by side.
         "left_rotations",
         "right_rotations",
@@ -50,6 +51,7 @@ class Segment:
         self.dx_m = 0.0
         self.dy_m = 0.0
         self.axis_rad = 0.0
+        self.end_mps = 0.0
         self.left_rotations: list = []
         self.right_rotations: list = []
 
@@ -58,7 +60,7 @@ class Segment:
         """Inverse of :meth:`as_dict` (segments travel in reports as dictionaries)."""
         seg = cls(d["start_event"], d["end_event"], d["stage"])
         for name in _NUMBERS:
-            setattr(seg, name, d[name])
+            setattr(seg, name, d.get(name, 0.0))
         seg.left_rotations = [tuple(r) for r in d["left_rotations"]]
         seg.right_rotations = [tuple(r) for r in d["right_rotations"]]
         return seg
@@ -134,12 +136,14 @@ class SegmentRecorder:
         """End the open segment at a point ``offset_m`` ahead of the axle, ``side_m`` to
         its left.
 
-        ``counts``: the follower's (N_R so far, N_L so far, list of its rotations).
+        ``counts``: the follower's (N_R so far, N_L so far, list of its rotations), and
+        optionally the speed at the end point (m/s).
         """
         seg = self._open
         if seg is None:
             return None
-        n_right, n_left, rotations = counts
+        n_right, n_left, rotations = counts[:3]
+        seg.end_mps = counts[3] if len(counts) > 3 else 0.0
         c, s = math.cos(odo.heading_rad), math.sin(odo.heading_rad)
         l0, r0, x0, y0 = self._start
         seg.end_event = end_event

@@ -78,8 +78,9 @@ def distance_table_png(path: Path, table: dict, estimators: tuple[str, ...]) -> 
     bar_chart(
         path,
         [f"{r['actual_cm']:g} cm" for r in rows],
-        {e: [r[f"{e}_error_pct"] for r in rows] for e in estimators},
-        f"Section V: mean absolute error per length ({table['follower']} follower)",
+        {e: [r["estimates"][e]["mean_abs_error_pct"] for r in rows] for e in estimators},
+        f"Section V: mean absolute error per length ({table['follower']} follower, "
+        f"n = {table['n_per_cell']})",
         "error, %",
     )
 

@@ -330,3 +330,22 @@ def load_robot_params(path: str | Path) -> RobotParams:
     """Read a robot TOML file: tables [nominal], [tolerance], [actual], [chassis], [wheel],
     [motor], [encoder], [ir]."""
     return load_params(RobotParams, Path(path))
+
+
+def write_robot_toml(path: str | Path, robot: RobotParams, note: str = "") -> None:
+    """Write ``robot`` as a robot file that :func:`load_robot_params` reads back (every
+    table, every figure; an unset ``[actual]`` figure is left out)."""
+    from linefollow_sim.toml_params import params_as_dict
+
+    lines = [f"# {line}" for line in note.splitlines()]
+    for table, values in params_as_dict(robot).items():
+        lines.append(f"\n[{table}]")
+        for key, value in values.items():
+            if value is None:
+                continue
+            lines.append(
+                f"{key} = {str(value).lower() if isinstance(value, bool) else repr(value)}"
+            )
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text("\n".join(lines) + "\n")

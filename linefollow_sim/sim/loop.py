@@ -112,7 +112,7 @@ def simulate(spec: RunSpec, floor: Floor | None = None) -> RunResult:
     wall0 = time.perf_counter()
     rng = np.random.default_rng(spec.seed)
     floor = floor or rasterise(maze, sim.raster_resolution_m, max_mb=sim.max_raster_mb)
-    start_pose = maze.start_pose()
+    start_pose = sim.placed(maze.start_pose())
     world = World(robot, floor, start_pose, rng, sim.dt_s)
     log = RunLog(robot.ir.count)
     error = ""

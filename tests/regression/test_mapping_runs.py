@@ -18,7 +18,7 @@ def _map(maze_name: str, follower: str, seed: int, objective: str = "distance") 
 
 
 @pytest.mark.parametrize("seed", [0, 1])
-@pytest.mark.parametrize("follower", ["pid", "bangbang"])
+@pytest.mark.parametrize("follower", ["pid", "bangbang", "paper"])
 @pytest.mark.parametrize("maze_name", ALL_MAZES)
 def test_every_bundled_maze_is_mapped_correctly_and_solved(maze_name, follower, seed):
     report = _map(maze_name, follower, seed)
@@ -28,9 +28,11 @@ def test_every_bundled_maze_is_mapped_correctly_and_solved(maze_name, follower, 
     assert truth["path_optimal"]
     assert report["fast_run"]["goal_reached"]
     assert truth["max_point_error_cm"] < 5.0
-    # The fast run drives about the planned length, far less than the exploration.
+    # The fast run drives about the planned length, far less than the exploration (the
+    # paper's stop-pivot-go zigzag adds up to 10 % of path: each pivot swings the axle).
     fast_cm = report["fast_run"]["distance_cm"]
-    assert abs(fast_cm - truth["plan_true_length_cm"]) < 0.05 * truth["plan_true_length_cm"] + 8
+    slack = 0.10 if follower == "paper" else 0.05
+    assert abs(fast_cm - truth["plan_true_length_cm"]) < slack * truth["plan_true_length_cm"] + 8
 
 
 def test_time_objective_chooses_the_faster_path_and_is_really_faster():

@@ -9,6 +9,8 @@
   it spins the robot in place, where no distance is driven and no gap ever completes.
 """
 
+import math
+
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
@@ -31,23 +33,16 @@ class FollowPhase(Phase):
             m.crossing.begin(m, t, s)
             m.go("crossing")
             return m.crossing.step(m, t, s, mask, offset)
+        odo = m.odo
+        m.tape_end.add(t, s, m.line.darkness, odo.x_m, odo.y_m, odo.heading_rad, offset)
         if offset is None:
             if self.gap_start is None:
                 self.gap_start = m.edge_s
                 m.axis.hold(s, m.odo.rotation_rad)
             if s - self.gap_start > m.p.gap_m:
                 # The tape ended: a dead end. Its point lies half a tape width before the
-                # end of the tape, which the array lost at gap_start.
-                ahead = (
-                    self.gap_start
-                    - s
-                    + m.g.sensor_offset_m
-                    - m.p.line_width_m / 2
-                    - m.p.distance.tape_end_lag_m
-                )
-                m.axis.hold(s, m.odo.rotation_rad)
-                ref = m.axis.side_reference(self.gap_start, m.g.sensor_offset_m)
-                side = m.axis.side_now(ref, m.odo.x_m, m.odo.y_m)
+                # end of the tape.
+                ahead, side = self.dead_end(m, s, self.gap_start)
                 self.gap_start = None
                 decide(m, t, frozenset(), ahead, side)
                 if m.status == RUNNING:
@@ -55,6 +50,26 @@ class FollowPhase(Phase):
                 return STOP
             return m.hold_axis()
         self.gap_start = None
-        m.axis.add(s, m.odo.rotation_rad, offset, m.odo.x_m, m.odo.y_m)
+        m.axis.add(s, odo.rotation_rad, offset, odo.x_m, odo.y_m)
         left, right = m.follower.command(offset, t, m.odo)
         return Command(left, right)
+
+    def dead_end(self, m, s: float, lost_s: float) -> tuple:
+        """(ahead_m, axle_side_m): the dead end's point from the axle now, along the
+        heading, and the axle's offset to the left of it (``decide``'s terms). From the
+        tape's end located in the analog readings when they tell
+        (:mod:`linefollow_sim.controller.tape_end`), else from where the array lost it
+        (``lost_s``)."""
+        back = m.p.line_width_m / 2 + m.p.distance.tape_end_lag_m
+        line = math.pi / 2 + m.axis.held_rad  # the line's direction in the odometry frame
+        cal = m.p.distance
+        found = m.tape_end.locate(lost_s, m.g.sensor_offset_m, line, cal.creep_lag_s)
+        if found is None:
+            ahead = lost_s - s + m.g.sensor_offset_m - back
+            ref = m.axis.side_reference(lost_s, m.g.sensor_offset_m)
+            return ahead, m.axis.side_now(ref, m.odo.x_m, m.odo.y_m)
+        qx, qy, m.point_mps = found
+        dx = qx - back * math.cos(line) - m.odo.x_m
+        dy = qy - back * math.sin(line) - m.odo.y_m
+        c, sn = math.cos(m.odo.heading_rad), math.sin(m.odo.heading_rad)
+        return dx * c + dy * sn, dx * sn - dy * c

@@ -18,7 +18,7 @@ import math
 
 from linefollow_sim.controller.calibration import SensorCalibration
 from linefollow_sim.controller.contract import STOP, Command, Frame, RobotGeometry
-from linefollow_sim.controller.follow import BangBangFollower, PidFollower
+from linefollow_sim.controller.follow import BangBangFollower, PaperFollower, PidFollower
 from linefollow_sim.controller.line_sensor import LineSensor
 from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.controller.mission.calibrate import CalibratePhase
@@ -34,6 +34,7 @@ from linefollow_sim.controller.odometry import Odometry
 from linefollow_sim.controller.planning import TimeModel
 from linefollow_sim.controller.preference import PreferenceNavigator
 from linefollow_sim.controller.segments import START, Segment, SegmentRecorder
+from linefollow_sim.controller.tape_end import TapeEndLocator
 from linefollow_sim.controller.vocab import EXPLORE, EXPLORED, FAST, LEFT, LOST, RIGHT, RUNNING
 
 
@@ -45,8 +46,17 @@ def navigator_for(params: MissionParams) -> Navigator:
     if algorithm == "preference":
         return PreferenceNavigator(params.preference)
     if algorithm == "measure-line":
-        return StopAtFirstDeadEnd()
+        return StopAtFirstDeadEnd(params.stop_at_point)
     return HandRuleNavigator(LEFT if algorithm == "left-hand" else RIGHT)
+
+
+def follower_for(params: MissionParams):  # noqa: ANN201 - any follower
+    """The line follower that ``params.follower`` names."""
+    if params.follower == "pid":
+        return PidFollower(params.pid)
+    if params.follower == "paper":
+        return PaperFollower(params.paper)
+    return BangBangFollower(params.bangbang)
 
 
 class Mission:
@@ -67,14 +77,10 @@ class Mission:
         self.g = geometry
         self.p = params
         self.navigator = navigator if navigator is not None else navigator_for(params)
-        self.odo = Odometry(geometry)
+        self.odo = self.new_odometry()
         self.calibration = SensorCalibration(geometry.sensor_count)
         self.line = LineSensor(self.calibration, geometry.lateral_offsets_m())
-        self.follower = (
-            PidFollower(params.pid)
-            if params.follower == "pid"
-            else BangBangFollower(params.bangbang)
-        )
+        self.follower = follower_for(params)
         n = geometry.sensor_count
         self.mid_sensor = (n - 1) / 2
         self.left_group = (1 << (n // 2)) - 1  # sensors 0 .. n/2-1
@@ -96,12 +102,14 @@ class Mission:
         self.time_model = TimeModel()  # measured while exploring, for time-optimal plans
         self.speed = WheelSpeed()
         self.axis = LineAxis(params.axis_window_m, geometry.sensor_offset_m)
+        self.tape_end = TapeEndLocator()
         self.slew = SlewLimiter(params.max_duty_rate_per_s)
         self.seg_t0 = 0.0
         self.turn_t0 = 0.0
         self.turn_kind = ""
         self.reopen: tuple | None = None  # (event, s of point, was back): next segment's start
         self.point_side_m = 0.0  # the axle's offset from the line at that point, left +
+        self.point_mps = 0.0  # the speed where the robot met the point it is deciding at
         self.ignore_until = 0.0
         self.now = 0.0
         self.edge_s = 0.0
@@ -174,6 +182,11 @@ class Mission:
         return self.slew.limit(cmd, t)
 
     # -- what the phases share -----------------------------------------------------------
+    def new_odometry(self) -> Odometry:
+        """Odometry at the robot's nominal geometry, with its UMBmark corrections."""
+        cal = self.p.distance
+        return Odometry(self.g, cal.wheel_ratio, cal.wheel_base_scale)
+
     def go(self, phase: str) -> None:
         self.phase = phase
         self._current = self._phases[phase]
@@ -199,7 +212,8 @@ class Mission:
 
     def close_segment(self, end_event: int, offset_m: float, side_m: float) -> Segment | None:
         f = self.follower
-        counts = (f.right_turns, f.left_turns, f.rotations)
+        counts = (f.right_turns, f.left_turns, f.rotations, self.point_mps)
+        self.point_mps = 0.0
         return self.recorder.close(self.odo, counts, end_event, offset_m, side_m)
 
     def hold_axis(self, duty: float | None = None) -> Command:
@@ -223,9 +237,10 @@ class Mission:
         """The start button, pressed after the robot was put back on the start; or the
         robot's own start after driving back (the start point then ``start_offset_m``
         ahead of the axle, negative: behind)."""
-        self.odo = Odometry(self.g)
+        self.odo = self.new_odometry()
         self.speed.clear()
         self.axis.clear()  # headings of the old odometry mean nothing to the new one
+        self.tape_end.clear()
         self.axis.held_rad = 0.0
         self.navigator.start_fast_run()
         self.follower.reset()

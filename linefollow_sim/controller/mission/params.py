@@ -7,12 +7,12 @@ built (see :mod:`linefollow_sim.controller.params`).
 import math
 
 from linefollow_sim.controller.distance import ESTIMATORS, DistanceCalibration
-from linefollow_sim.controller.follow import BangBangParams, PidParams
+from linefollow_sim.controller.follow import BangBangParams, PaperParams, PidParams
 from linefollow_sim.controller.mapping import MappingParams
 from linefollow_sim.controller.params import Param, Params
 
 ALGORITHMS = ("mapping", "preference", "left-hand", "right-hand", "measure-line")
-FOLLOWERS = ("pid", "bangbang")
+FOLLOWERS = ("pid", "bangbang", "paper")
 
 
 def _duty(name: str, default: float, doc: str) -> Param:
@@ -46,10 +46,19 @@ class MissionParams(Params):
             "Section II sequence: left (Left-Front-Right-Down) or right (Right-Front-Left-Down)",
             choices=("left", "right"),
         ),
+        Param(
+            "stop_at_point",
+            0,
+            "",
+            "measure-line: stop at this point (0: where the line ends)",
+            lo=0,
+            hi=10000,
+        ),
         Param("mapping", None, "", "Section III/IV mapping settings", cls=MappingParams),
         Param("follower", "pid", "", "line follower", choices=FOLLOWERS),
         Param("pid", None, "", "PID follower", cls=PidParams),
-        Param("bangbang", None, "", "the paper's bang-bang follower", cls=BangBangParams),
+        Param("bangbang", None, "", "conditional rotation on the move", cls=BangBangParams),
+        Param("paper", None, "", "the paper's follower: stop, rotate, go", cls=PaperParams),
         _length("line_width_m", 0.019, "tape width the firmware expects (3/4 inch)", hi=0.1),
         _length(
             "end_zone_size_m",
@@ -165,10 +174,12 @@ class MissionParams(Params):
     )
     algorithm: str
     preference: str
+    stop_at_point: int
     mapping: MappingParams
     follower: str
     pid: PidParams
     bangbang: BangBangParams
+    paper: PaperParams
     line_width_m: float
     end_zone_size_m: float
     distance: DistanceCalibration
@@ -196,6 +207,10 @@ class MissionParams(Params):
     heading_gain_per_rad: float
     max_duty_rate_per_s: float
     max_explore_m: float
+
+    def follower_h_m(self) -> float:
+        """h of the conditional-rotation followers (Section V); the bang-bang's for PID."""
+        return self.paper.h_m if self.follower == "paper" else self.bangbang.h_m
 
     def validate(self) -> None:
         if self.min_turn_rad >= self.max_turn_rad:
