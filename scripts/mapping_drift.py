@@ -21,14 +21,14 @@ from linefollow_sim.robot.params import RobotParams
 from linefollow_sim.sim.loop import simulate
 from linefollow_sim.spec import FirmwareSpec, RunSpec
 
-ESTIMATORS = ("raw", "eq2", "eq8", "odometry")
+ESTIMATORS = ("raw", "eq2", "eq_mean", "odometry")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", default="4,7,10")
     ap.add_argument("--seeds", type=int, default=2)
-    ap.add_argument("--follower", default="pid", choices=("pid", "bangbang"))
+    ap.add_argument("--follower", default="pid", choices=("pid", "bangbang", "paper"))
     ap.add_argument("--loops", type=float, default=0.25)
     args = ap.parse_args()
     robot = RobotParams()
