@@ -189,3 +189,16 @@ def test_trial_placements_never_repeat_between_calibration_and_table():
     a = {place.draw(cal) for _ in range(50)}
     b = {place.draw(table) for _ in range(50)}
     assert not a & b
+
+
+@pytest.mark.slow
+def test_table_i_with_the_paper_s_follower_odometry_within_a_tenth_of_a_per_cent():
+    """The issue's bar, on a smaller fleet: the paper's lengths, random placements."""
+    mission = MissionParams(follower="paper")
+    result = distance_table((0.10, 0.14, 0.08), 8, RobotParams(), mission, robots=2)
+    err = result["table_i_mean_abs_error_pct"]
+    assert err["odometry"] <= 0.15
+    assert err["eq_mean"] < err["raw"]
+    assert err["raw_left"] > 1.0 and err["raw_right"] > 1.0  # one wheel: the heading term
+    for row in result["rows"]:
+        assert row["estimates"]["odometry"]["sd_cm"] > 0

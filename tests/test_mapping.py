@@ -117,7 +117,7 @@ def test_a_match_must_have_the_arrival_side_free():
     assert nav._locate((0.0, 0.62), 1, {1, 2, 3, 4}) == 2
 
 
-@pytest.mark.parametrize("follower", ["pid", "bangbang"])
+@pytest.mark.parametrize("follower", ["pid", "bangbang", "paper"])
 def test_fig2_in_simulation_maps_like_the_paper(follower):
     maze = load_maze(MAZES / "paper_fig2.toml")
     report = report_builtin(maze, 1, follower=follower)
