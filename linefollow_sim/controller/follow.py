@@ -10,6 +10,29 @@ from linefollow_sim.controller.kalman import LineKalman
 from linefollow_sim.controller.odometry import Odometry
 from linefollow_sim.controller.params import Param, Params
 
+# What both conditional-rotation followers (Section V's) are told: duty, h, theta.
+CONDITIONAL_ROTATION = (
+    Param("duty", 0.4, "duty", "both wheels while driving straight", lo=0.0, hi=1.0, lo_open=True),
+    Param(
+        "h_m",
+        0.005,
+        "m",
+        "h: line offset that triggers a rotation",
+        lo=0.0,
+        hi=0.05,
+        lo_open=True,
+    ),
+    Param(
+        "theta_rad",
+        math.radians(10.0),
+        "rad",
+        "theta: the conditional rotation's angle",
+        lo=0.0,
+        hi=math.pi / 2,
+        lo_open=True,
+    ),
+)
+
 
 class BangBangParams(Params):
     """The paper's Section V follower (its Fig. 4 and 7).
@@ -20,28 +43,8 @@ class BangBangParams(Params):
     angle with the line. Each rotation counts as one corrective turn (N_R or N_L).
     """
 
-    FIELDS = (
-        Param(
-            "duty", 0.4, "duty", "both wheels while driving straight", lo=0.0, hi=1.0, lo_open=True
-        ),
-        Param(
-            "h_m",
-            0.005,
-            "m",
-            "h: line offset that triggers a rotation",
-            lo=0.0,
-            hi=0.05,
-            lo_open=True,
-        ),
-        Param(
-            "theta_rad",
-            math.radians(10.0),
-            "rad",
-            "theta: the conditional rotation's angle",
-            lo=0.0,
-            hi=math.pi / 2,
-            lo_open=True,
-        ),
+    # Tuple concatenation, not unpacking: MicroPython has no starred items in a display.
+    FIELDS = CONDITIONAL_ROTATION + (
         # 0 pivots on the braked inner wheel (the paper's Fig. 5), but the sharper swing of
         # the array then makes junctions misread (11 of 56 regression runs); 0.25 reads them.
         Param(
@@ -74,28 +77,8 @@ class PaperParams(Params):
     (K = -F_C): the paper's model exactly.
     """
 
-    FIELDS = (
-        Param(
-            "duty", 0.4, "duty", "both wheels while driving straight", lo=0.0, hi=1.0, lo_open=True
-        ),
-        Param(
-            "h_m",
-            0.005,
-            "m",
-            "h: line offset that triggers a rotation",
-            lo=0.0,
-            hi=0.05,
-            lo_open=True,
-        ),
-        Param(
-            "theta_rad",
-            math.radians(10.0),
-            "rad",
-            "theta: the conditional rotation's angle",
-            lo=0.0,
-            hi=math.pi / 2,
-            lo_open=True,
-        ),
+    # Tuple concatenation, not unpacking: MicroPython has no starred items in a display.
+    FIELDS = CONDITIONAL_ROTATION + (
         Param(
             "pivot_duty",
             0.3,
