@@ -33,6 +33,10 @@ CONDITIONAL_ROTATION = (
     ),
 )
 
+RETRIGGER = Param(
+    "retrigger_m", 0.02, "m", "travel before a second rotation to the same side", lo=0.0, hi=1.0
+)
+
 
 class BangBangParams(Params):
     """The paper's Section V follower (its Fig. 4 and 7).
@@ -50,14 +54,7 @@ class BangBangParams(Params):
         Param(
             "inner_ratio", 0.25, "", "inner wheel duty during a rotation, relative", lo=0.0, hi=1.0
         ),
-        Param(
-            "retrigger_m",
-            0.02,
-            "m",
-            "travel before a second rotation to the same side",
-            lo=0.0,
-            hi=1.0,
-        ),
+        RETRIGGER,
     )
     duty: float
     h_m: float
@@ -108,14 +105,7 @@ class PaperParams(Params):
             hi=1.0,
         ),
         Param("max_stop_s", 0.5, "s", "longest wait for a stop", lo=0.01, hi=5.0),
-        Param(
-            "retrigger_m",
-            0.02,
-            "m",
-            "travel before a second rotation to the same side",
-            lo=0.0,
-            hi=1.0,
-        ),
+        RETRIGGER,
     )
     duty: float
     h_m: float
