@@ -57,6 +57,11 @@ class Maze:
     finish_heading_rad: float | None = None  # the race's direction at the finish line
     # v2: curved edges, (a, b) -> (leave direction at a, arrive direction at b)
     curves: dict = field(default_factory=dict, compare=False)
+    # Contest floors (track/formats/extras.py): start and stop boxes, gaps cut into edges
+    # ((a, b, from_m, length_m)), decoy tape that is not the line (polylines, m).
+    boxes: tuple = ()
+    gaps: tuple = ()
+    decoys: tuple = ()
     # The validated file table (cm) the maze was built from: a run spec carries it, so a
     # report reproduces its run even when the file has moved or changed.
     data: dict | None = field(default=None, compare=False, repr=False)
@@ -165,19 +170,36 @@ class Maze:
             max(max(ys), gy + half) + margin_m,
         )
 
+    def box(self, role: str) -> Any:
+        """The floor's ``start`` or ``stop`` box (a :class:`~.boxes.Box`), or None."""
+        return next((b for b in self.boxes if b.role == role), None)
+
+    @property
+    def stop_box(self) -> Any:
+        """The stop box, or None: then the end zone is where a run ends."""
+        return self.box("stop")
+
     def end_zone_box_m(self) -> tuple[float, float, float, float]:
-        """(x_min, y_min, x_max, y_max) of the end-zone square."""
+        """(x_min, y_min, x_max, y_max) of the end-zone square (with a stop box: the
+        box's bounding box)."""
+        if self.stop_box is not None:
+            return self.stop_box.bounds_m()
         gx, gy = self.points[self.goal]
         half = self.end_zone_size_m / 2
         return gx - half, gy - half, gx + half, gy + half
 
     def in_end_zone(self, x_m: float, y_m: float) -> bool:
-        """True when world point (x, y) lies inside the end-zone square."""
+        """True when world point (x, y) lies inside the end-zone square (or the stop box)."""
+        if self.stop_box is not None:
+            return bool(self.stop_box.contains(x_m, y_m))
         x0, y0, x1, y1 = self.end_zone_box_m()
         return x0 <= x_m <= x1 and y0 <= y_m <= y1
 
     def end_zone_distance_m(self, x_m: float, y_m: float) -> float:
-        """How far world point (x, y) lies outside the end-zone square (0 inside)."""
+        """How far world point (x, y) lies outside the end-zone square (or the stop box;
+        0 inside)."""
+        if self.stop_box is not None:
+            return float(self.stop_box.outside_m(x_m, y_m))
         x0, y0, x1, y1 = self.end_zone_box_m()
         dx = max(x0 - x_m, 0.0, x_m - x1)
         dy = max(y0 - y_m, 0.0, y_m - y1)

@@ -270,12 +270,14 @@ def rasterise(
         fill_segment(floor, maze.points[a], maze.points[b], half, half)
 
     def fill_end_zone() -> None:
-        if maze.end_zone_size_m > 0:  # calibration lines have none
+        # Calibration lines have no end zone; a contest floor's stop box takes its place.
+        if maze.end_zone_size_m > 0 and maze.stop_box is None:
             gx, gy = maze.points[maze.goal]
             zone = maze.end_zone_size_m / 2
             fill_box(floor, gx - zone, gy - zone, gx + zone, gy + zone)
 
     fill_end_zone()
+    draw_extras(floor, maze)
     if imp is None or not imp.any:
         return floor
     from linefollow_sim.track.defects import damage_tape
@@ -295,7 +297,63 @@ def rasterise(
             keep_clear=(sx, sy, START_CLEAR_M),
         )
         fill_end_zone()  # the end zone is a painted square: whole, whatever the tape's state
+        draw_extras(floor, maze)
     return _with_seen_defects(floor, imp)
+
+
+def draw_extras(floor: Floor, maze: Maze) -> None:
+    """A contest floor's extras: the gaps cut into the line, the decoy tape (fork stubs,
+    fake parallel lines) and the start and stop boxes' outlines, all in tape of the line's
+    width. Boxes are outlines, as contests tape them: a filled box under the start would
+    leave the calibration sweep no floor to see, and its outline crosses the line as one
+    straight tape, which no part of the line looks like."""
+    w = maze.line_width_m
+    for a, b, at_m, length_m in maze.gaps:
+        cut_gap(floor, maze.edge_polyline(a, b), at_m, length_m, w)
+    for line in maze.decoys:
+        draw_curve(floor, list(line), w)
+    for box in maze.boxes:
+        draw_box(floor, box, w)
+
+
+def draw_box(floor: Floor, box: Any, width_m: float) -> None:
+    """A box's outline in tape ``width_m`` wide, centred on its edges (exact coverage
+    when the box is axis-aligned)."""
+    corners = box.corners()
+    quarter = box.heading_rad / (math.pi / 2)
+    if abs(quarter - round(quarter)) < 1e-9:
+        half = width_m / 2
+        for p, q in zip(corners, corners[1:] + corners[:1]):
+            fill_segment(floor, p, q, half, half)
+        return
+    draw_curve(floor, corners + corners[:1], width_m)
+
+
+def cut_gap(
+    floor: Floor, line: list[tuple[float, float]], at_m: float, length_m: float, width_m: float
+) -> None:
+    """Clear the tape along ``line`` from ``at_m`` to ``at_m + length_m`` (arc length),
+    across its whole width and a pixel more: the tape's ends there are square."""
+    from linefollow_sim.track.curves import resample
+
+    pts = np.asarray(resample(line, min(0.002, floor.resolution_m)), dtype=np.float64)
+    seg = np.hypot(*np.diff(pts, axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    keep = np.interp(np.linspace(at_m, at_m + length_m, 64), s, np.arange(len(s)))
+    xs = np.interp(keep, np.arange(len(s)), pts[:, 0])
+    ys = np.interp(keep, np.arange(len(s)), pts[:, 1])
+    tx, ty = np.gradient(xs), np.gradient(ys)
+    norm = np.maximum(np.hypot(tx, ty), 1e-12)
+    nx_, ny_ = -ty / norm, tx / norm
+    half = width_m / 2 + 1.5 * floor.resolution_m
+    shift = 4
+    for k in range(len(xs) - 1):
+        quad = []
+        for j, side in ((k, 1), (k + 1, 1), (k + 1, -1), (k, -1)):
+            wx, wy = xs[j] + side * half * nx_[j], ys[j] + side * half * ny_[j]
+            col, row = floor.world_to_pixel(wx, wy)
+            quad.append((round(col * (1 << shift)), round(row * (1 << shift))))
+        cv2.fillConvexPoly(floor.coverage, np.array(quad, np.int32), 0, cv2.LINE_8, shift)
 
 
 def _with_seen_defects(floor: Floor, imp: Any) -> Floor:

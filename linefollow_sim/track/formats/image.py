@@ -12,6 +12,9 @@
     start = [x_cm, y_cm, heading_deg]
     finish = [x_cm, y_cm]        # the end zone's centre (or the race's start/finish line)
     end_zone_size = 12           # cm, optional (default 12); 0: no end zone
+    [[boxes]]                    # optional: start and stop boxes drawn in the image (see
+                                 #   track/formats/extras.py; the stop box replaces the
+                                 #   end zone)
     laps = 3                     # optional: a closed circuit raced for this many laps
     finish_heading = 0           # optional: the race's direction at the finish, degrees
                                  #   (default: the start heading)
@@ -54,6 +57,7 @@ KEYS = {
     "points",
     "edges",
     "imperfections",
+    "boxes",
 }
 MAX_IMAGE_PX = 400_000_000  # 20 x 20 m at 1 mm: larger is refused from its header
 # (Pillow's own decompression-bomb limit, about 179 million pixels, comes first)
@@ -244,7 +248,13 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
         if "finish_heading" in data
         else None
     )
-    if not laps and zone <= 0:
+    from linefollow_sim.track.formats.extras import boxes_from
+
+    w_cm, h_cm = width_m * 100, height_m * 100
+    boxes = boxes_from(
+        data, where, (0.0, 0.0, w_cm, h_cm), 0.0, f"the image: 0-{w_cm:g} x 0-{h_cm:g} cm"
+    )
+    if not laps and zone <= 0 and not any(b.role == "stop" for b in boxes):
         raise MazeFormatError(f"{where}: no end zone and no laps: a run could never finish")
     line = _num(data, "line_width", where, 0.3, 6.0) if "line_width" in data else 1.9
     # The reflectances follow the picture: a bright line (dark_is_tape = false) is a white
@@ -305,6 +315,7 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
         start_heading_rad=math.radians(sdeg),
         laps=laps,
         finish_heading_rad=finish_heading,
+        boxes=boxes,
     )
 
 

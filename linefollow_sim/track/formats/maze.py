@@ -213,6 +213,7 @@ def _check_directions(
     points: dict[str, Point],
     adjacency: dict[str, list[str]],
     curves: dict[tuple[str, str], tuple[int, int]] | None = None,
+    straight_ok: bool = False,
 ) -> None:
     curves = curves or {}
     for p, nbrs in adjacency.items():
@@ -226,7 +227,7 @@ def _check_directions(
                     "in the same direction"
                 )
             dirs[way] = n
-        if len(dirs) == 2 and (set(dirs) == {1, 3} or set(dirs) == {2, 4}):
+        if not straight_ok and len(dirs) == 2 and (set(dirs) == {1, 3} or set(dirs) == {2, 4}):
             raise MazeFormatError(
                 f"{where}: point '{p}' joins two edges in a straight line; a robot cannot see it "
                 "(merge the edges, or add a branch)"
@@ -483,7 +484,7 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
         set(data)
         - set(REQUIRED_KEYS)
         - set(OPTIONAL_KEYS)
-        - {"description", "imperfections", "version", "curves"}
+        - {"description", "imperfections", "version", "curves", "boxes", "gaps", "decoys"}
     )
     if unknown:
         raise MazeFormatError(f"{where}: unknown key(s): {', '.join(unknown)}")
@@ -513,9 +514,14 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
     for a, b in edges:
         adjacency[a].append(b)
         adjacency[b].append(a)
-    _check_directions(where, points, adjacency, curves)
+    # A contest floor (one with a start box) is followed, not mapped: its line may run
+    # straight on through a point (a straight into a curve, a curve into the next).
+    contest = any(isinstance(b, dict) and b.get("role") == "start" for b in data.get("boxes", []))
+    _check_directions(where, points, adjacency, curves, contest)
     _check_start_goal(where, data, points, adjacency)
-    _check_end_zone(where, points, edges, data["goal"], opts, curves)
+    if not any(isinstance(b, dict) and b.get("role") == "stop" for b in data.get("boxes", [])):
+        # (a stop box takes the end zone's place: no square is drawn at the goal)
+        _check_end_zone(where, points, edges, data["goal"], opts, curves)
     _check_lengths(where, points, edges, curves)
 
     imperfections = imperfections_table(data, where)
@@ -525,7 +531,7 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
             f"half the line width ({opts['line_width'] / 2:g} cm): the tape would vanish"
         )
     cm = 0.01
-    return Maze(
+    maze = Maze(
         name=name,
         description=description,
         source=source,
@@ -540,6 +546,46 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
         imperfections=imperfections,
         curves={k: v for k, v in curves.items()},
         data=copy.deepcopy(data),
+    )
+    return _with_extras(maze, data, where, points, opts["line_width"])
+
+
+def _with_extras(
+    maze: Maze, data: dict[str, Any], where: str, points: dict[str, Point], line_cm: float
+) -> Maze:
+    """The maze with its contest extras (boxes, gaps, decoys: see :mod:`.extras`); the
+    floor they must lie on is the points' extent grown by the raster's margin."""
+    if not any(k in data for k in ("boxes", "gaps", "decoys")):
+        return maze
+    import dataclasses
+
+    from linefollow_sim.track.formats.extras import (
+        FLOOR_MARGIN_CM,
+        boxes_from,
+        decoys_from,
+        gaps_from,
+    )
+
+    margin = FLOOR_MARGIN_CM
+    xs = [p[0] for p in points.values()]
+    ys = [p[1] for p in points.values()]
+    floor = (min(xs) - margin, min(ys) - margin, max(xs) + margin, max(ys) + margin)
+    text = f"the maze's points +- {margin:g} cm: ({floor[0]:g}, {floor[1]:g})-({floor[2]:g}, "
+    text += f"{floor[3]:g}) cm"
+    lengths: dict[tuple[str, str], float] = {}
+    for a, b in maze.edges:
+        lengths[(a, b)] = lengths[(b, a)] = maze.edge_length_m(a, b) * 100
+    gaps = []
+    for a, b, at, length in gaps_from(data, where, lengths):
+        if (a, b) not in maze.edges:  # stored along the edge's own direction
+            at = lengths[(a, b)] / 100 - at - length
+            a, b = b, a
+        gaps.append((a, b, at, length))
+    return dataclasses.replace(
+        maze,
+        boxes=boxes_from(data, where, floor, line_cm, text),
+        gaps=tuple(gaps),
+        decoys=decoys_from(data, where, floor),
     )
 
 

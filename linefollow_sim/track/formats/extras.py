@@ -1,0 +1,167 @@
+"""A contest floor's extras in a track file: start and stop boxes, gaps, decoy tape.
+
+    [[boxes]]                  # at most one start box and one stop box
+    role = "start"             # start | stop
+    centre = [x_cm, y_cm]
+    size = [25, 40]            # cm: across its heading, along it (tape centre to centre)
+    heading = 90               # degrees: the way the robot drives through it
+
+    gaps = [["A", "B", 30, 4]] # maze files: 4 cm without tape, 30 cm along edge A-B from A
+    decoys = [[[x, y], [x, y], ...], ...]   # maze files: tape that is not the line (fork
+                               # stubs, fake parallel lines): polylines in cm
+
+Every number is checked (finite, sizes positive and bounded, the box on the floor), the
+counts are bounded, and every error names the file and the key.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from linefollow_sim.errors import MazeFormatError
+from linefollow_sim.track.boxes import ROLES, Box
+
+BOX_KEYS = {"role", "centre", "size", "heading"}
+MAX_BOX_CM = 500.0  # a box larger than 5 m is a typo
+MIN_BOX_CM = 5.0  # and one smaller than 5 cm holds no robot
+MAX_GAPS = 1000
+MAX_GAP_CM = 20.0
+MAX_DECOYS = 500
+MAX_DECOY_POINTS = 500
+MAX_COORD_CM = 1e5
+FLOOR_MARGIN_CM = 15.0  # a maze's floor: its points +- this (raster.DEFAULT_MARGIN_M)
+
+Point = tuple[float, float]
+
+
+def _num(v: Any, where: str, key: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, int | float):
+        raise MazeFormatError(f"{where}: '{key}' must be a number, got {v!r:.40}")
+    try:
+        x = float(v)
+    except OverflowError:
+        raise MazeFormatError(f"{where}: '{key}' is far too large") from None
+    if not math.isfinite(x) or abs(x) > MAX_COORD_CM:
+        raise MazeFormatError(f"{where}: '{key}' must be a finite number within 1 km, got {v!r}")
+    return x
+
+
+def _pair(v: Any, where: str, key: str) -> Point:
+    if not isinstance(v, list) or len(v) != 2:
+        raise MazeFormatError(f"{where}: '{key}' must be [x, y] numbers, got {v!r:.60}")
+    return _num(v[0], where, f"{key}[0]"), _num(v[1], where, f"{key}[1]")
+
+
+def boxes_from(
+    data: dict[str, Any],
+    where: str,
+    floor_cm: tuple[float, float, float, float],
+    line_width_cm: float,
+    floor_text: str,
+) -> tuple[Box, ...]:
+    """The file's ``[[boxes]]``, checked, in m; each box with its outline's tape must lie
+    within ``floor_cm`` (x0, y0, x1, y1), which ``floor_text`` names in an error."""
+    raw = data.get("boxes", [])
+    if not isinstance(raw, list):
+        raise MazeFormatError(f"{where}: 'boxes' must be an array of tables ([[boxes]])")
+    if len(raw) > len(ROLES):
+        raise MazeFormatError(
+            f"{where}: 'boxes' has {len(raw)} boxes; at most {len(ROLES)} (one start, one stop)"
+        )
+    out: list[Box] = []
+    for i, b in enumerate(raw):
+        key = f"boxes[{i}]"
+        if not isinstance(b, dict):
+            raise MazeFormatError(f"{where}: '{key}' must be a table (role, centre, size, heading)")
+        unknown = sorted(set(b) - BOX_KEYS)
+        if unknown:
+            raise MazeFormatError(f"{where}: '{key}': unknown key(s): {', '.join(unknown)}")
+        missing = [k for k in ("role", "centre", "size") if k not in b]
+        if missing:
+            raise MazeFormatError(f"{where}: '{key}' needs {', '.join(missing)}")
+        role = b["role"]
+        if role not in ROLES:
+            raise MazeFormatError(f"{where}: '{key}.role' must be start or stop, got {role!r:.40}")
+        if any(o.role == role for o in out):
+            raise MazeFormatError(f"{where}: '{key}': a second {role} box (one of each at most)")
+        cx, cy = _pair(b["centre"], where, f"{key}.centre")
+        w, length = _pair(b["size"], where, f"{key}.size")
+        for label, v in (("size[0]", w), ("size[1]", length)):
+            if not MIN_BOX_CM <= v <= MAX_BOX_CM:
+                raise MazeFormatError(
+                    f"{where}: '{key}.{label}' must be from {MIN_BOX_CM:g} to {MAX_BOX_CM:g} cm, "
+                    f"got {v:g}"
+                )
+        heading = _num(b.get("heading", 0.0), where, f"{key}.heading")
+        if abs(heading) > 360.0:
+            raise MazeFormatError(f"{where}: '{key}.heading' must be within +-360 degrees")
+        cm = 0.01
+        box = Box(role, cx * cm, cy * cm, w * cm, length * cm, math.radians(heading))
+        x0, y0, x1, y1 = (v / cm for v in box.bounds_m(line_width_cm * cm / 2))
+        fx0, fy0, fx1, fy1 = floor_cm
+        if x0 < fx0 - 1e-6 or y0 < fy0 - 1e-6 or x1 > fx1 + 1e-6 or y1 > fy1 + 1e-6:
+            raise MazeFormatError(
+                f"{where}: '{key}' ({role} box at ({cx:g}, {cy:g}) cm, {w:g} x {length:g} cm) "
+                f"reaches ({x0:.1f}, {y0:.1f})-({x1:.1f}, {y1:.1f}) cm: off the floor "
+                f"({floor_text})"
+            )
+        out.append(box)
+    return tuple(out)
+
+
+def gaps_from(
+    data: dict[str, Any], where: str, lengths_cm: dict[tuple[str, str], float]
+) -> tuple[tuple[str, str, float, float], ...]:
+    """``gaps = [[a, b, from_cm, length_cm], ...]`` on the maze's edges (``lengths_cm``:
+    each edge's length, keyed both ways), in m."""
+    raw = data.get("gaps", [])
+    if not isinstance(raw, list) or len(raw) > MAX_GAPS:
+        raise MazeFormatError(f"{where}: 'gaps' must be an array of at most {MAX_GAPS} gaps")
+    out = []
+    for i, g in enumerate(raw):
+        key = f"gaps[{i}]"
+        if not isinstance(g, list) or len(g) != 4 or not all(isinstance(v, str) for v in g[:2]):
+            raise MazeFormatError(
+                f"{where}: '{key}' must be [a, b, from_cm, length_cm], got {g!r:.60}"
+            )
+        a, b = g[0], g[1]
+        if (a, b) not in lengths_cm:
+            raise MazeFormatError(f"{where}: '{key}': no edge {a}-{b}")
+        at, length = _num(g[2], where, f"{key}[2]"), _num(g[3], where, f"{key}[3]")
+        if not 0 < length <= MAX_GAP_CM:
+            raise MazeFormatError(
+                f"{where}: '{key}[3]' (the gap's length) must be > 0 and <= {MAX_GAP_CM:g} cm"
+            )
+        if at < 0 or at + length > lengths_cm[(a, b)]:
+            raise MazeFormatError(
+                f"{where}: '{key}': the gap {at:g}-{at + length:g} cm does not lie on edge "
+                f"{a}-{b} ({lengths_cm[(a, b)]:.1f} cm long)"
+            )
+        out.append((a, b, at / 100, length / 100))
+    return tuple(out)
+
+
+def decoys_from(
+    data: dict[str, Any], where: str, floor_cm: tuple[float, float, float, float]
+) -> tuple[tuple[Point, ...], ...]:
+    """``decoys``: polylines of tape that is not the line (cm, within ``floor_cm``), in m."""
+    raw = data.get("decoys", [])
+    if not isinstance(raw, list) or len(raw) > MAX_DECOYS:
+        raise MazeFormatError(
+            f"{where}: 'decoys' must be an array of at most {MAX_DECOYS} polylines"
+        )
+    out = []
+    fx0, fy0, fx1, fy1 = floor_cm
+    for i, line in enumerate(raw):
+        key = f"decoys[{i}]"
+        if not isinstance(line, list) or not 2 <= len(line) <= MAX_DECOY_POINTS:
+            raise MazeFormatError(
+                f"{where}: '{key}' must be a polyline of 2 to {MAX_DECOY_POINTS} [x, y] points"
+            )
+        pts = [_pair(p, where, f"{key}[{k}]") for k, p in enumerate(line)]
+        for k, (x, y) in enumerate(pts):
+            if not (fx0 <= x <= fx1 and fy0 <= y <= fy1):
+                raise MazeFormatError(f"{where}: '{key}[{k}]' ({x:g}, {y:g}) cm is off the floor")
+        out.append(tuple((x / 100, y / 100) for x, y in pts))
+    return tuple(out)
