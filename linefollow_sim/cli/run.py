@@ -214,6 +214,9 @@ def summary_line(report: dict[str, Any], out: Path) -> str:
             f"race: {race['laps_done']} of {race['laps']} laps{times}{best}, "
             f"{race['off_track_s']:.2f} s off the line"
         )
+    off = report.get("off_line")
+    if off is not None:
+        parts.append(f"off the line {off['time_s']:.2f} s, {off['distance_cm']:.0f} cm")
     score = report.get("score")
     if score:
         parts.append(

@@ -215,6 +215,10 @@ def build_report(result: RunResult) -> dict[str, Any]:
         report["firmware_error"] = result.error
     if result.race is not None:
         report["race"] = result.race
+    if result.off_line is not None:
+        report["off_line"] = result.off_line
+    if result.stop_box is not None:
+        report["stop_box"] = result.stop_box
     report["end"] = end_report(result)
     report["score"] = score_report(report)
     report["robot_truth"] = result.truth

@@ -84,6 +84,8 @@ class RunResult:
     end_stage: str = ""  # the stage the run ended in
     race: dict[str, Any] | None = None  # a race track: laps, lap times, off-track time
     transport: str = ""  # how the firmware ran: in-process | process
+    off_line: dict[str, Any] | None = None  # time and distance off the line (sim/offline.py)
+    stop_box: dict[str, Any] | None = None  # a contest floor: the chassis against the stop box
 
     def stage(self, name: str) -> StageResult | None:
         return next((st for st in self.stages if st.name == name), None)
@@ -137,6 +139,10 @@ class _Run:
         self.watch = StallWatch(
             self.floor.extent_m, sim.stall_s, len(maze.points) if maze.graph_known else None
         )
+        from linefollow_sim.sim.offline import make_meter
+
+        self.offline, self.outline = make_meter(maze, self.floor, self.tick_s, self.world)
+        self.stop_box: dict[str, Any] | None = None
         self.judge = None
         if maze.laps:
             from linefollow_sim.sim.race import RaceJudge
@@ -169,7 +175,7 @@ class _Run:
         zx0, zy0, zx1, zy1 = maze.end_zone_box_m()
         px, py, _ = world.pose()
         drive, sense, judge, dt = world.drive, world.sense, self.judge, sim.dt_s
-        step, watch = link.step, self.watch
+        step, watch, off_line = link.step, self.watch, self.offline.tick
         laps = 0
         button = placed = False  # placed: the next stage's name comes with the next tick
         for tick in range(max_ticks + 1):
@@ -177,6 +183,9 @@ class _Run:
             x, y, heading, left_counts, right_counts, ir = sense()
             self.distance += math.hypot(x - px, y - py)
             px, py = x, y
+            if off_line(t, x, y):  # off the line longer than the track allows
+                self.status, self.reason = "off_line", self.offline.reason()
+                return
             if judge is not None and judge.tick(t, x, y, heading):
                 # The official stops the race after the last lap: a finish, not a failure.
                 self.end_stage(t, self.entered, True, True)
@@ -271,6 +280,12 @@ class _Run:
             else:
                 self.status = WRONG_STOP
                 self.reason = f"the {last.name} stage stopped outside the end zone"
+            if self.spec.maze.stop_box is not None and last.finished:
+                from linefollow_sim.sim.offline import judge_stop
+
+                self.status, self.reason, self.stop_box = judge_stop(
+                    self.spec.maze.stop_box, self.world, self.outline, last.name
+                )
 
     def fault(self, exc: FirmwareFault) -> None:
         self.status, self.reason = exc.status, str(exc).splitlines()[0]
@@ -334,4 +349,6 @@ def simulate(
         end_stage=run.stage_name,
         race=run.judge.report() if run.judge is not None else None,
         transport="in-process" if spec.firmware.runs_in_process else "process",
+        off_line=run.offline.report(),
+        stop_box=run.stop_box,
     )

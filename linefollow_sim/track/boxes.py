@@ -95,3 +95,32 @@ def footprint(
     ):
         out.append((x + along * c - across * s, y + along * s + across * c))
     return out
+
+
+STOPPED_MPS = 0.02  # below this true speed the robot has stopped
+
+
+def stop_box_verdict(
+    box: Box, outline: list[Point], speed_mps: float
+) -> tuple[bool, str, dict[str, Any]]:
+    """(ok, reason, detail): the run ends well when the chassis outline (its corners,
+    world m) lies wholly inside the stop box and the robot has stopped (true speed below
+    ``STOPPED_MPS``); the reason says how far out, or how fast."""
+    out_m = box.footprint_outside_m(outline)
+    detail = {
+        "inside": out_m == 0.0,
+        "outside_cm": round(out_m * 100, 2),
+        "speed_mps": round(speed_mps, 4),
+        "box": box.as_dict(),
+        "footprint_cm": [[round(x * 100, 2), round(y * 100, 2)] for x, y in outline],
+    }
+    if out_m > 0.0:
+        far = max(outline, key=lambda p: box.outside_m(*p))
+        reason = (
+            f"the chassis is not wholly inside the stop box: a corner at ({far[0] * 100:.1f}, "
+            f"{far[1] * 100:.1f}) cm is {out_m * 100:.1f} cm out"
+        )
+        return False, reason, detail
+    if speed_mps >= STOPPED_MPS:
+        return False, f"in the stop box but still moving ({speed_mps:.3f} m/s)", detail
+    return True, "", detail
