@@ -40,6 +40,7 @@ package(
         "controller/mapping.py",
         "controller/mission/__init__.py",
         "controller/mission/calibrate.py",
+        "controller/mission/contest.py",
         "controller/mission/crossing.py",
         "controller/mission/end_zone.py",
         "controller/mission/events.py",

@@ -46,5 +46,5 @@ class CalibratePhase:
         )
         m.follower.reset()
         m.open_segment(START)
-        m.go("race" if m.p.algorithm == "race" else "follow")
+        m.go({"race": "race", "follow": "contest"}.get(m.p.algorithm, "follow"))
         return STOP

@@ -22,6 +22,7 @@ from linefollow_sim.controller.follow import BangBangFollower, PaperFollower, Pi
 from linefollow_sim.controller.line_sensor import LineSensor
 from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.controller.mission.calibrate import CalibratePhase
+from linefollow_sim.controller.mission.contest import ContestPhase, FollowNavigator
 from linefollow_sim.controller.mission.crossing import CrossingPhase, ToCentrePhase
 from linefollow_sim.controller.mission.end_zone import EndZonePhase, ReversePhase
 from linefollow_sim.controller.mission.following import FollowPhase
@@ -50,6 +51,8 @@ def navigator_for(params: MissionParams) -> Navigator:
         return StopAtFirstDeadEnd(params.stop_at_point)
     if algorithm == "race":
         return RaceNavigator()
+    if algorithm == "follow":
+        return FollowNavigator()
     return HandRuleNavigator(LEFT if algorithm == "left-hand" else RIGHT)
 
 
@@ -58,6 +61,8 @@ def follower_for(params: MissionParams):  # noqa: ANN201 - any follower
     if params.follower == "pid":
         if params.algorithm == "race":  # the same PID at the race's cruise duty
             return PidFollower(params.pid.replace(duty=params.race_duty))
+        if params.algorithm == "follow":  # the same PID at the follow mode's cruise duty
+            return PidFollower(params.pid.replace(duty=params.contest.duty))
         return PidFollower(params.pid)
     if params.follower == "paper":
         return PaperFollower(params.paper)
@@ -151,6 +156,7 @@ class Mission:
         self.end_zone = EndZonePhase()
         self.reversing = ReversePhase()
         self.racing = RacePhase()
+        self.contesting = ContestPhase()
         self._phases: dict = {}
         for ph in (
             self.following,
@@ -162,6 +168,7 @@ class Mission:
             self.end_zone,
             self.reversing,
             self.racing,
+            self.contesting,
             Idle("done"),
             Idle("lost"),
         ):
@@ -315,4 +322,6 @@ class Mission:
         }
         if self.p.algorithm == "race":  # how often it lost the line, and its pace after
             out["race"] = {"recoveries": self.racing.recoveries, "pace": self.racing.pace}
+        if self.p.algorithm == "follow":  # the box edges it crossed, the longest gap
+            out["follow"] = self.contesting.report()
         return out

@@ -9,9 +9,18 @@ import math
 from linefollow_sim.controller.distance import ESTIMATORS, DistanceCalibration
 from linefollow_sim.controller.follow import BangBangParams, PaperParams, PidParams
 from linefollow_sim.controller.mapping import MappingParams
+from linefollow_sim.controller.mission.contest import ContestParams
 from linefollow_sim.controller.params import Param, Params
 
-ALGORITHMS = ("mapping", "preference", "left-hand", "right-hand", "measure-line", "race")
+ALGORITHMS = (
+    "mapping",
+    "preference",
+    "left-hand",
+    "right-hand",
+    "measure-line",
+    "race",
+    "follow",
+)
 FOLLOWERS = ("pid", "bangbang", "paper")
 
 
@@ -103,6 +112,13 @@ class MissionParams(Params):
             hi=10000,
         ),
         Param("mapping", None, "", "Section III/IV mapping settings", cls=MappingParams),
+        Param(
+            "contest",
+            None,
+            "",
+            "follow mode: a contest's line, start to stop box",
+            cls=ContestParams,
+        ),
         Param("follower", "pid", "", "line follower", choices=FOLLOWERS),
         Param("pid", None, "", "PID follower", cls=PidParams),
         Param("bangbang", None, "", "conditional rotation on the move", cls=BangBangParams),
@@ -265,6 +281,7 @@ class MissionParams(Params):
     race_slow_down: float
     stop_at_point: int
     mapping: MappingParams
+    contest: ContestParams
     follower: str
     pid: PidParams
     bangbang: BangBangParams

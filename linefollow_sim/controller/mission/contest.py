@@ -1,0 +1,183 @@
+"""Follow mode (``--algorithm follow``): a line-follower contest, start box to stop box.
+
+After the calibration sweep the robot follows the one line at ``contest.duty``; no
+junctions, no map. What the contest's floor puts in its way, and what the firmware does
+(from its frames only: the dark sensors, the line's position, the encoders):
+
+- a fork stub or a fake parallel line: more tape under the array than the line. The
+  robot keeps to the line it was on: only the dark sensors within ``window_m`` of the
+  line's last position count (the analog position is used while the array sees a
+  single run of line width), so the other tape is ignored however near it comes;
+- a gap or a dashed stretch: no tape under the array. The robot holds its heading (the
+  mean encoder heading over the last ``axis_window_m`` of following) for up to
+  ``gap_m``; longer, the line is lost (status ``lost``);
+- a box edge: the whole array dark for no longer than ``edge_max_m``, the box's outline
+  tape crossing the line. The robot holds its heading across it. It starts inside the
+  start box, so the first edge is the start box's exit (``start_edges``); the next is the
+  stop box's entry, and the robot stops with its axle at the box's centre (the rules' box
+  length ``box_length_m``, known to the firmware as a rule, as the end zone's size is):
+  status ``finished``. A wide dark area (dark for longer than ``edge_max_m``: a filled
+  stop box) is a stop box too.
+"""
+
+from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.mission.phase import Phase
+from linefollow_sim.controller.navigation import Navigator
+from linefollow_sim.controller.params import Param, Params
+from linefollow_sim.controller.vocab import FINISHED
+
+
+class ContestParams(Params):
+    """The follow mode's settings (m, duty)."""
+
+    FIELDS = (
+        Param("duty", 0.5, "duty", "cruise duty of the follower", lo=0.05, hi=1.0),
+        Param(
+            "gap_m", 0.075, "m", "hold the heading this far without tape (a 40 mm gap)", lo=0.0,
+            hi=0.5,
+        ),
+        Param(
+            "window_m",
+            0.016,
+            "m",
+            "only dark sensors this close to the line's last position count (decoys beside)",
+            lo=0.001,
+            hi=0.2,
+        ),
+        Param(
+            "edge_max_m",
+            0.05,
+            "m",
+            "the whole array dark no longer than this: a box edge (longer: a filled box)",
+            lo=0.005,
+            hi=0.5,
+        ),
+        Param("start_edges", 1, "", "box edges crossed before the stop box's", lo=0, hi=10),
+        Param(
+            "box_length_m", 0.40, "m", "the rules' stop box length along the line", lo=0.05,
+            hi=5.0,
+        ),
+    )  # fmt: skip
+    duty: float
+    gap_m: float
+    window_m: float
+    edge_max_m: float
+    start_edges: int
+    box_length_m: float
+
+
+class FollowNavigator(Navigator):
+    """A navigator with nothing to choose: the contest's line has no junctions."""
+
+    name = "follow"
+
+    def choose(self, ways: frozenset, at) -> str:  # noqa: ANN001 - the Arrival record
+        raise ValueError("the follow mode has no junctions to choose at")
+
+
+def _popcount(mask: int) -> int:
+    n = 0
+    while mask:
+        mask &= mask - 1
+        n += 1
+    return n
+
+
+class ContestPhase(Phase):
+    name = "contest"
+
+    def __init__(self) -> None:
+        self.track = 0.0  # the line's last position across the array, m, left +
+        self.gap_from: float | None = None  # distance where the array lost the line
+        self.dark_from: float | None = None  # distance where the whole array went dark
+        self.edges = 0  # box edges crossed
+        self.stop_at: float | None = None  # stop once the encoders have driven this far
+        self.lost_gaps = 0
+        self.longest_gap_m = 0.0
+        self.lateral = None  # each sensor's offset across the array (nominal), m, left +
+
+    def _position(self, m, mask: int, offset) -> float | None:  # noqa: ANN001
+        """The line's position (m, left +) from the dark sensors near its last one, or
+        None when none is near (see the module's docstring)."""
+        lateral = self.lateral
+        if lateral is None:
+            lateral = self.lateral = m.g.lateral_offsets_m()
+        window = m.p.contest.window_m
+        # One line's worth of dark sensors about where the line was: the analog position,
+        # precise between sensors.
+        near = offset is not None and abs(offset - self.track) <= window
+        if near and _popcount(mask) <= 3 and _contiguous(mask):
+            return offset
+        total = 0.0
+        n = 0
+        for i in range(len(lateral)):
+            if mask >> i & 1 and abs(lateral[i] - self.track) <= window:
+                total += lateral[i]
+                n += 1
+        if n:
+            return total / n
+        return None
+
+    def step(self, m, t: float, s: float, mask: int, offset) -> Command:  # noqa: ANN001
+        c = m.p.contest
+        odo = m.odo
+        if self.stop_at is not None and s >= self.stop_at:
+            if abs(m.speed.mps) > m.p.stopped_mps:
+                return STOP
+            m.status = FINISHED
+            m.go("done")
+            return STOP
+        if mask == m.all_sensors:  # a box edge, or a filled box: hold the heading
+            if self.dark_from is None:
+                self.dark_from = m.edge_s
+                m.axis.hold(s, odo.rotation_rad)
+            dark_from = self.dark_from
+            if self.stop_at is None and s - dark_from > c.edge_max_m:
+                self._stop_box(m, dark_from)  # a wide dark area: a filled stop box
+            return m.hold_axis(c.duty)
+        if self.dark_from is not None:
+            if s - self.dark_from <= c.edge_max_m and self.stop_at is None:
+                self.edges += 1
+                if self.edges > c.start_edges:
+                    self._stop_box(m, self.dark_from)
+            self.dark_from = None
+        pos = self._position(m, mask, offset)
+        if pos is None:
+            gap_from = self.gap_from
+            if gap_from is None:
+                gap_from = self.gap_from = m.edge_s
+                m.axis.hold(s, odo.rotation_rad)
+            if s - gap_from > c.gap_m and self.stop_at is None:
+                return m.fail("lost the line: no tape for " + str(round(c.gap_m * 100, 1)) + " cm")
+            return m.hold_axis(c.duty)
+        if self.gap_from is not None:
+            self.longest_gap_m = max(self.longest_gap_m, s - self.gap_from)
+            self.gap_from = None
+        self.track = pos
+        m.axis.add(s, odo.rotation_rad, pos, odo.x_m, odo.y_m)
+        left, right = m.follower.command(pos, t, odo)
+        return Command(left, right)
+
+    def _stop_box(self, m, edge_s: float) -> None:  # noqa: ANN001
+        """The stop box's entry seen at ``edge_s`` (the array at its near edge): stop with
+        the axle at the box's centre."""
+        c = m.p.contest
+        self.stop_at = (
+            edge_s + m.p.line_width_m / 2 + c.box_length_m / 2 + m.g.sensor_offset_m - 0.02
+        )
+
+    def report(self) -> dict:
+        return {
+            "box_edges": self.edges,
+            "stop_box_seen": self.stop_at is not None,
+            "longest_gap_cm": round(self.longest_gap_m * 100, 2),
+        }
+
+
+def _contiguous(mask: int) -> bool:
+    """Whether the set bits of ``mask`` form one run (none: True)."""
+    if mask <= 0:
+        return True
+    while not mask & 1:
+        mask >>= 1
+    return mask & (mask + 1) == 0
