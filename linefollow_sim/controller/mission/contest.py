@@ -52,6 +52,13 @@ class ContestParams(Params):
             lo=0.005,
             hi=0.5,
         ),
+        Param(
+            "keep_to_line",
+            True,
+            "",
+            "keep to the line it was on (false: the centroid of all the tape under the array, "
+            "as the maze follower steers; for comparison)",
+        ),
         Param("start_edges", 1, "", "box edges crossed before the stop box's", lo=0, hi=10),
         Param(
             "box_length_m", 0.40, "m", "the rules' stop box length along the line", lo=0.05,
@@ -62,6 +69,7 @@ class ContestParams(Params):
     gap_m: float
     window_m: float
     edge_max_m: float
+    keep_to_line: bool
     start_edges: int
     box_length_m: float
 
@@ -75,12 +83,7 @@ class FollowNavigator(Navigator):
         raise ValueError("the follow mode has no junctions to choose at")
 
 
-def _popcount(mask: int) -> int:
-    n = 0
-    while mask:
-        mask &= mask - 1
-        n += 1
-    return n
+WIDE = 1e9  # _position: a run too wide to be the line (hold the heading, keep the track)
 
 
 class ContestPhase(Phase):
@@ -94,29 +97,58 @@ class ContestPhase(Phase):
         self.stop_at: float | None = None  # stop once the encoders have driven this far
         self.lost_gaps = 0
         self.longest_gap_m = 0.0
+        self.tail_to = 0.0  # past a box edge, hold the heading until the array is clear
         self.lateral = None  # each sensor's offset across the array (nominal), m, left +
 
     def _position(self, m, mask: int, offset) -> float | None:  # noqa: ANN001
-        """The line's position (m, left +) from the dark sensors near its last one, or
-        None when none is near (see the module's docstring)."""
+        """The line's position (m, left +) from the run of dark sensors nearest its last
+        position, or None when no run is within the window (see the module's docstring).
+        A run wider than the line (a fork stub still joined to it) is the line at its end
+        nearest the last position."""
+        if not m.p.contest.keep_to_line:
+            return offset
         lateral = self.lateral
         if lateral is None:
             lateral = self.lateral = m.g.lateral_offsets_m()
-        window = m.p.contest.window_m
-        # One line's worth of dark sensors about where the line was: the analog position,
-        # precise between sensors.
-        near = offset is not None and abs(offset - self.track) <= window
-        if near and _popcount(mask) <= 3 and _contiguous(mask):
-            return offset
-        total = 0.0
-        n = 0
-        for i in range(len(lateral)):
-            if mask >> i & 1 and abs(lateral[i] - self.track) <= window:
-                total += lateral[i]
-                n += 1
-        if n:
-            return total / n
-        return None
+        window = m.p.contest.window_m * (1 if self.gap_from is None else 2)
+        n = len(lateral)
+        best = None  # (distance, high, low) of the nearest run, m
+        runs = 0
+        i = 0
+        while i < n:
+            if not mask >> i & 1:
+                i += 1
+                continue
+            j = i
+            while j + 1 < n and mask >> (j + 1) & 1:
+                j += 1
+            hi, lo = max(lateral[i], lateral[j]), min(lateral[i], lateral[j])
+            d = max(0.0, lo - self.track, self.track - hi)
+            if best is None or d < best[0]:
+                best = (d, hi, lo, i, j)
+            runs += 1
+            i = j + 1
+        if best is None or best[0] > window:
+            return None
+        _, hi, lo, i, j = best
+        pitch = abs(lateral[0] - lateral[-1]) / max(1, n - 1)
+        width = m.p.line_width_m
+        if hi - lo > 2 * width + pitch:
+            return WIDE  # more than a line and a stub: a box edge met askew, or its tail
+        if hi - lo <= width + 0.5 * pitch:  # one line's worth of dark sensors
+            if runs == 1 and offset is not None:
+                return offset  # the analog position, precise between sensors
+            return 0.5 * (hi + lo)
+        inset = max(0.0, 0.5 * (width - pitch))
+        a, b = hi - inset, lo + inset
+        return a if abs(a - self.track) <= abs(b - self.track) else b
+
+    def _edge(self, m, mask: int) -> bool:  # noqa: ANN001
+        """The whole array dark, or all of it but a sensor at one end (a box edge met a
+        little askew darkens one end first and leaves it last)."""
+        full = m.all_sensors
+        right_end = m.outer_sensors ^ 1
+        return mask == full or mask == full ^ 1 or mask == full ^ right_end
 
     def step(self, m, t: float, s: float, mask: int, offset) -> Command:  # noqa: ANN001
         c = m.p.contest
@@ -127,7 +159,7 @@ class ContestPhase(Phase):
             m.status = FINISHED
             m.go("done")
             return STOP
-        if mask == m.all_sensors:  # a box edge, or a filled box: hold the heading
+        if self._edge(m, mask):  # a box edge, or a filled box: hold the heading
             if self.dark_from is None:
                 self.dark_from = m.edge_s
                 m.axis.hold(s, odo.rotation_rad)
@@ -141,7 +173,13 @@ class ContestPhase(Phase):
                 if self.edges > c.start_edges:
                     self._stop_box(m, self.dark_from)
             self.dark_from = None
+            self.tail_to = s + m.p.line_width_m
         pos = self._position(m, mask, offset)
+        if pos == WIDE or (s < self.tail_to and pos is not None and abs(pos - self.track) > 0.005):
+            # A box edge's first or last sensors: not the line, whose position is kept.
+            if self.gap_from is None and self.dark_from is None:
+                m.axis.hold(s, odo.rotation_rad)
+            return m.hold_axis(c.duty)
         if pos is None:
             gap_from = self.gap_from
             if gap_from is None:
@@ -172,12 +210,3 @@ class ContestPhase(Phase):
             "stop_box_seen": self.stop_at is not None,
             "longest_gap_cm": round(self.longest_gap_m * 100, 2),
         }
-
-
-def _contiguous(mask: int) -> bool:
-    """Whether the set bits of ``mask`` form one run (none: True)."""
-    if mask <= 0:
-        return True
-    while not mask & 1:
-        mask >>= 1
-    return mask & (mask + 1) == 0
