@@ -44,6 +44,7 @@ OFF_LAP_BGR = (150, 150, 150)
 MAP_BGR = (40, 160, 40)
 START_BGR = (40, 170, 40)
 END_ZONE_BGR = (40, 40, 220)
+BOX_BGR = {"start": (40, 170, 40), "stop": (40, 40, 220)}  # the contest's boxes
 FAILURE_BGR = (30, 30, 220)
 
 
@@ -93,9 +94,10 @@ def draw_maze_marks(canvas: Canvas, maze: Maze, thick: int) -> None:
         _label(img, name, (cx + gap, cy - gap))
     sx, sy = maze.points[maze.start]
     cv2.circle(img, canvas.pt(sx, sy), start_r, START_BGR, thick, cv2.LINE_AA)
+    draw_boxes(canvas, maze, thick)
     gx, gy = maze.points[maze.goal]
     half = maze.end_zone_size_m / 2
-    if half > 0:
+    if half > 0 and maze.stop_box is None:  # a stop box takes the end zone's place
         cv2.rectangle(
             img,
             canvas.pt(gx - half, gy + half),
@@ -103,6 +105,18 @@ def draw_maze_marks(canvas: Canvas, maze: Maze, thick: int) -> None:
             END_ZONE_BGR,
             thick,
         )
+
+
+def draw_boxes(canvas: Canvas, maze: Maze, thick: int) -> None:
+    """A contest floor's start and stop boxes: their outlines (over the tape's centre
+    lines) in green and red, each labelled."""
+    for box in maze.boxes:
+        pts = np.array([canvas.pt(x, y) for x, y in box.corners()], np.int32)
+        colour = BOX_BGR.get(box.role, (0, 0, 0))
+        cv2.polylines(canvas.image, [pts], True, colour, max(1, thick - 1), cv2.LINE_AA)
+        x, y = box.world(-box.length_m / 2, box.width_m / 2)
+        cx, cy = canvas.pt(x, y)
+        _label(canvas.image, f"{box.role} box", (cx + 4, cy - 6), colour)
 
 
 def draw_start_arrow(canvas: Canvas, maze: Maze, thick: int) -> None:
@@ -305,7 +319,9 @@ def legend_items(log: RunLog, report: dict | None, maze: Maze) -> list[tuple[str
     if report and report.get("map"):
         items.append(("dot", MAP_BGR, "robot's map (error, cm)"))
     items.append(("circle", START_BGR, "start"))
-    if maze.end_zone_size_m > 0:
+    for box in maze.boxes:
+        items.append(("square", BOX_BGR.get(box.role, (0, 0, 0)), f"{box.role} box"))
+    if maze.end_zone_size_m > 0 and maze.stop_box is None:
         items.append(("square", END_ZONE_BGR, "end zone"))
     if report and report.get("status") != "ok" and report.get("end"):
         items.append(("cross", FAILURE_BGR, "where it ended"))
@@ -412,7 +428,7 @@ def draw_grid(canvas: Canvas, maze: Maze, step_m: float = 0.1) -> None:
 def render_maze_png(path: Path, maze: Maze, floor: Floor, title: str) -> None:
     """The floor as rasterised for the sensors (tape dark on a grey floor), a 10 cm grid
     labelled in cm, the point names, the start circle and heading arrow, the end-zone
-    square and a race's start/finish line."""
+    square (or a contest's start and stop boxes) and a race's start/finish line."""
     canvas = Canvas(floor)
     thick = max(2, round(3 * canvas.scale))
     draw_grid(canvas, maze)
