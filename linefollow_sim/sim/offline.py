@@ -77,13 +77,14 @@ class OffLineMeter:
         self._tick_s = tick_s
         self.reach_m = reach_m
         self.limit_s = limit_s  # None: only measured
-        self.time_s = 0.0
+        self._ticks = 0  # ticks off the line (integers: no drift in the sums)
         self.distance_m = 0.0
         self.spells = 0
         self.longest_s = 0.0
         self.longest_from_s: float | None = None
         self._spell_from: float | None = None
-        self._spell_s = 0.0
+        self._spell_ticks = 0
+        self._limit_ticks = math.floor(limit_s / tick_s + 1e-9) if limit_s is not None else None
         self._last: tuple[float, float] | None = None
 
     def on_line(self, x_m: float, y_m: float) -> bool:
@@ -99,16 +100,21 @@ class OffLineMeter:
             return False
         if self._spell_from is None:
             self._spell_from = t_s
-            self._spell_s = 0.0
+            self._spell_ticks = 0
             self.spells += 1
-        self._spell_s += self._tick_s
-        self.time_s += self._tick_s
+        self._spell_ticks += 1
+        self._ticks += 1
         if last is not None:
             self.distance_m += math.hypot(x_m - last[0], y_m - last[1])
-        if self._spell_s > self.longest_s:
-            self.longest_s = self._spell_s
+        if self._spell_ticks * self._tick_s > self.longest_s:
+            self.longest_s = self._spell_ticks * self._tick_s
             self.longest_from_s = self._spell_from
-        return self.limit_s is not None and self._spell_s > self.limit_s
+        return self._limit_ticks is not None and self._spell_ticks > self._limit_ticks
+
+    @property
+    def time_s(self) -> float:
+        """Time off the line so far, s."""
+        return self._ticks * self._tick_s
 
     def reason(self) -> str:
         """Why the run failed (the longest spell, which went over the limit)."""
