@@ -17,7 +17,8 @@ junctions, no map. What the contest's floor puts in its way, and what the firmwa
   stop box's entry, and the robot stops with its axle at the box's centre (the rules' box
   length ``box_length_m``, known to the firmware as a rule, as the end zone's size is):
   status ``finished``. A wide dark area (dark for longer than ``edge_max_m``: a filled
-  stop box) is a stop box too.
+  stop box, an end zone) is where it stops too, its axle half the rules' end zone
+  (``end_zone_size_m``) into it.
 """
 
 from linefollow_sim.controller.contract import STOP, Command
@@ -165,7 +166,10 @@ class ContestPhase(Phase):
                 m.axis.hold(s, odo.rotation_rad)
             dark_from = self.dark_from
             if self.stop_at is None and s - dark_from > c.edge_max_m:
-                self._stop_box(m, dark_from)  # a wide dark area: a filled stop box
+                # A wide dark area: a filled stop box (or an end zone), whose far side
+                # may come soon: stop with the axle half the rules' end zone in.
+                lead = m.g.sensor_offset_m + m.p.end_zone_size_m / 2 - 0.01
+                self.stop_at = dark_from + lead
             return m.hold_axis(c.duty)
         if self.dark_from is not None:
             if s - self.dark_from <= c.edge_max_m and self.stop_at is None:
