@@ -41,6 +41,7 @@ nav:
       - "Section III/IV: mapping": mapping.md
       - "Section V: distance": section-v.md
   - Tracks and races: tracks-and-races.md
+  - "Line-follower contests: the follow mode": contest.md
   - "Bringing a track: import and export": import.md
   - Imperfect floors and robots: imperfections.md
   - "Robustness: noise and spread": robustness.md
