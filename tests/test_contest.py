@@ -297,3 +297,41 @@ def test_off_the_line_in_a_maze_is_measured_not_judged(tmp_path):
     report = build_report(simulate(spec))
     assert report["status"] != "off_line"
     assert report["off_line"]["time_s"] > 0.5 and report["off_line"]["limit_s"] is None
+
+
+def _floor_image(tmp_path, maze, boxes: str = 'boxes = "find"'):
+    """The maze's floor written as an image track (1 mm per pixel), the same start."""
+    from linefollow_sim.render.png import write_floor_png
+
+    floor = rasterise(maze)
+    write_floor_png(tmp_path / "floor.png", floor)
+    x0, y0, _, _ = floor.extent_m
+    sx, sy, _ = maze.start_pose()
+    gx, gy = maze.points[maze.goal]
+    path = tmp_path / "image.toml"
+    path.write_text(
+        f'name = "image"\nimage = "floor.png"\nmm_per_px = 1.0\n'
+        f"start = [{(sx - x0) * 100:.2f}, {(sy - y0) * 100:.2f}, 0]\n"
+        f"finish = [{(gx - x0) * 100:.2f}, {(gy - y0) * 100:.2f}]\n{boxes}\n"
+    )
+    return path, x0, y0
+
+
+def test_an_image_track_s_boxes_are_found_in_its_picture(tmp_path):
+    maze = small('gaps = [["S", "T", 50, 4]]')
+    path, x0, y0 = _floor_image(tmp_path, maze)
+    found = load_maze(path)
+    for role in ("start", "stop"):
+        a, b = maze.box(role), found.box(role)
+        assert b.x_m + x0 == pytest.approx(a.x_m, abs=0.002)
+        assert b.y_m + y0 == pytest.approx(a.y_m, abs=0.002)
+        assert (b.width_m, b.length_m) == pytest.approx((a.width_m, a.length_m), abs=0.002)
+        assert math.cos(b.heading_rad - a.heading_rad) == pytest.approx(1.0, abs=1e-4)
+
+
+def test_no_boxes_in_the_picture_is_an_input_error(tmp_path, capsys):
+    maze = load_maze(MAZES / "corners.toml")
+    path, _, _ = _floor_image(tmp_path, maze)
+    assert main(["check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and "'boxes' = \"find\": found 0 box(es)" in err

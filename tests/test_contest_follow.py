@@ -171,3 +171,12 @@ def test_an_image_track_run_is_ok_only_on_the_line(tmp_path):
     report = json.loads((out / "report.json").read_text())
     assert code == 1 and report["status"] in ("off_line", "lost")
     assert report["off_line"]["time_s"] > 0.0
+
+
+def test_follow_on_an_image_track_with_its_boxes_found_in_the_picture(tmp_path):
+    from tests.test_contest import _floor_image
+
+    path, _, _ = _floor_image(tmp_path, small('gaps = [["S", "T", 50, 4]]'))
+    result = run_builtin(load_maze(path), 0, algorithm="follow")
+    assert result.status == "ok", result.reason
+    assert result.stop_box["inside"] and result.off_line["limit_s"] == 1.0

@@ -20,7 +20,7 @@ import math
 from typing import Any
 
 from linefollow_sim.errors import MazeFormatError
-from linefollow_sim.track.boxes import ROLES, Box
+from linefollow_sim.track.boxes import ROLES, START, STOP, Box
 
 BOX_KEYS = {"role", "centre", "size", "heading"}
 MAX_BOX_CM = 500.0  # a box larger than 5 m is a typo
@@ -165,3 +165,89 @@ def decoys_from(
                 raise MazeFormatError(f"{where}: '{key}[{k}]' ({x:g}, {y:g}) cm is off the floor")
         out.append(tuple((x / 100, y / 100) for x, y in pts))
     return tuple(out)
+
+
+MAX_FOUND = 50  # rectangular holes in a picture: more is no contest floor
+MIN_HOLE_CM = 3.0  # a hole narrower than this is no part of a box
+
+
+def find_boxes(
+    tape: Any,
+    mm_per_px: float,
+    line_width_cm: float,
+    start: tuple[float, float, float],
+    where: str,
+) -> tuple[Box, ...]:
+    """Start and stop boxes found in an image track's picture (``boxes = "find"``): the
+    rectangular holes in its tape (a box's outline encloses one, or two where the line
+    runs through it), holes side by side joined, each grown by half the tape's width to
+    its tape's centre line. The box holding the start (x_cm, y_cm, heading_rad) is the
+    start box, heading along the start heading's nearer side; exactly one other must be
+    found, the stop box. ``tape``: a boolean image, rows south."""
+    import cv2
+    import numpy as np
+
+    mask = np.ascontiguousarray(tape, dtype=np.uint8)
+    px_cm = mm_per_px / 10
+    contours, hierarchy = cv2.findContours(mask, cv2.RETR_CCOMP, cv2.CHAIN_APPROX_SIMPLE)
+    holes: list[Any] = []
+    for k, c in enumerate(contours):
+        if hierarchy is None or hierarchy[0][k][3] < 0:
+            continue  # an outer contour: tape, not a hole in it
+        (_, _), (w, h), _ = cv2.minAreaRect(c)
+        if min(w, h) * px_cm < MIN_HOLE_CM or cv2.contourArea(c) < 0.9 * w * h:
+            continue
+        holes.append(c.reshape(-1, 2))
+        if len(holes) > MAX_FOUND:
+            raise MazeFormatError(
+                f"{where}: 'boxes' = \"find\": over {MAX_FOUND} rectangles in the picture; "
+                "give the boxes as [[boxes]] tables"
+            )
+    groups = [[h] for h in holes]
+    merged = True
+    while merged:  # join holes side by side that together fill a rectangle
+        merged = False
+        for i in range(len(groups)):
+            for j in range(i + 1, len(groups)):
+                pts = np.concatenate(groups[i] + groups[j]).astype(np.float32)
+                (_, _), (w, h), _ = cv2.minAreaRect(pts)
+                inner = sum(cv2.contourArea(c.astype(np.float32)) for c in groups[i] + groups[j])
+                strip = max(w, h) * line_width_cm / px_cm * 1.5
+                if inner + strip >= 0.95 * w * h:
+                    groups[i] = groups[i] + groups.pop(j)
+                    merged = True
+                    break
+            if merged:
+                break
+    rows = mask.shape[0]
+    found = []
+    for g in groups:
+        (cx, cy), (w, h), angle = cv2.minAreaRect(np.concatenate(g).astype(np.float32))
+        # To world cm (y north), the tape's centre line half a width out.
+        x_cm, y_cm = (cx + 0.5) * px_cm, (rows - cy - 0.5) * px_cm  # pixel centres
+        long_cm, short_cm = max(w, h) * px_cm + line_width_cm, min(w, h) * px_cm + line_width_cm
+        long_deg = -angle if w >= h else -(angle + 90.0)  # image rows run south
+        found.append((x_cm, y_cm, short_cm, long_cm, math.radians(long_deg)))
+    sx, sy, sh = start
+    inside = [
+        f
+        for f in found
+        if Box(START, f[0] / 100, f[1] / 100, f[2] / 100, f[3] / 100, f[4]).contains(
+            sx / 100, sy / 100
+        )
+    ]
+    if len(found) != 2 or len(inside) != 1:
+        raise MazeFormatError(
+            f"{where}: 'boxes' = \"find\": found {len(found)} box(es) in the picture, "
+            f"{len(inside)} holding the start; a start box round the start and one stop box "
+            "are needed (or give them as [[boxes]] tables)"
+        )
+    out = []
+    for f in found:
+        x, y, w, length, heading = f
+        role = START if f is inside[0] else STOP
+        if role == START and math.cos(heading - sh) < 0:
+            heading += math.pi  # through the start box the way the robot starts
+        heading = math.atan2(math.sin(heading), math.cos(heading))
+        out.append(Box(role, x / 100, y / 100, w / 100, length / 100, heading))
+    return tuple(sorted(out, key=lambda b: b.role))

@@ -14,7 +14,7 @@
     end_zone_size = 12           # cm, optional (default 12); 0: no end zone
     [[boxes]]                    # optional: start and stop boxes drawn in the image (see
                                  #   track/formats/extras.py; the stop box replaces the
-                                 #   end zone)
+                                 #   end zone); or boxes = "find": found in the picture
     laps = 3                     # optional: a closed circuit raced for this many laps
     finish_heading = 0           # optional: the race's direction at the finish, degrees
                                  #   (default: the start heading)
@@ -248,12 +248,18 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
         if "finish_heading" in data
         else None
     )
-    from linefollow_sim.track.formats.extras import boxes_from
+    from linefollow_sim.track.formats.extras import boxes_from, find_boxes
 
     w_cm, h_cm = width_m * 100, height_m * 100
-    boxes = boxes_from(
-        data, where, (0.0, 0.0, w_cm, h_cm), 0.0, f"the image: 0-{w_cm:g} x 0-{h_cm:g} cm"
-    )
+    if data.get("boxes") == "find":  # found in the picture
+        lw = _num(data, "line_width", where, 0.3, 6.0) if "line_width" in data else 1.9
+        picture = TrackImage(str(path), mm, threshold, dark, width_m, height_m)
+        tape = picture.coverage(mm / 1000) > 127
+        boxes = find_boxes(tape, mm, lw, (sx, sy, math.radians(sdeg)), where)
+    else:
+        boxes = boxes_from(
+            data, where, (0.0, 0.0, w_cm, h_cm), 0.0, f"the image: 0-{w_cm:g} x 0-{h_cm:g} cm"
+        )
     if not laps and zone <= 0 and not any(b.role == "stop" for b in boxes):
         raise MazeFormatError(f"{where}: no end zone and no laps: a run could never finish")
     line = _num(data, "line_width", where, 0.3, 6.0) if "line_width" in data else 1.9
