@@ -112,7 +112,7 @@ def test_a_fake_parallel_line_is_not_taken(width, clear):
 
 def test_the_box_outlines_do_not_steer_the_follower():
     """Crossing the start box's exit and the stop box's entry, the robot holds its line:
-    within 3 mm of it, heading along it within 5 degrees (its start-up swing is 4.6), from
+    within 3 mm of it, heading along it within 3 degrees, from
     the array's reaching the edge to the axle's passing it."""
     result = run_builtin(small(), 0, algorithm="follow")
     assert result.status == "ok", result.reason
@@ -121,7 +121,7 @@ def test_the_box_outlines_do_not_steer_the_follower():
         near = (log.x_m > edge_x - 0.05) & (log.x_m < edge_x + 0.02)
         assert np.abs(log.y_m[near] - 0.30).max() < 0.003
         heading = np.degrees(np.abs(np.angle(np.exp(1j * log.heading_rad[near]))))
-        assert heading.max() < 5.0, (edge_x, heading.max())
+        assert heading.max() < 3.0, (edge_x, heading.max())
     # Counting the edges is what stops it in the stop box: told the start box's exit is
     # the stop box's entry, it stops in between.
     early = run_builtin(small(), 0, algorithm="follow", contest=ContestParams(start_edges=0))

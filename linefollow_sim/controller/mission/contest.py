@@ -98,6 +98,7 @@ class ContestPhase(Phase):
         self.stop_at: float | None = None  # stop once the encoders have driven this far
         self.lost_gaps = 0
         self.longest_gap_m = 0.0
+        self.last_s = 0.0  # the distance at the last position
         self.tail_to = 0.0  # past a box edge, hold the heading until the array is clear
         self.lateral = None  # each sensor's offset across the array (nominal), m, left +
 
@@ -137,9 +138,11 @@ class ContestPhase(Phase):
         if hi - lo > 2 * width + pitch:
             return WIDE  # more than a line and a stub: a box edge met askew, or its tail
         if hi - lo <= width + 0.5 * pitch:  # one line's worth of dark sensors
-            if runs == 1 and offset is not None:
+            middle = 0.5 * (hi + lo)
+            if runs == 1 and offset is not None and abs(offset - middle) <= 0.5 * pitch:
                 return offset  # the analog position, precise between sensors
-            return 0.5 * (hi + lo)
+            return middle
+        # Wider: a stub still joined to the line; the line is at the end nearest it was.
         inset = max(0.0, 0.5 * (width - pitch))
         a, b = hi - inset, lo + inset
         return a if abs(a - self.track) <= abs(b - self.track) else b
@@ -195,6 +198,13 @@ class ContestPhase(Phase):
         if self.gap_from is not None:
             self.longest_gap_m = max(self.longest_gap_m, s - self.gap_from)
             self.gap_from = None
+        elif c.keep_to_line:
+            # The line moves across the array no faster than the robot drives along it
+            # (45 degrees off): a jump is other tape coming or going at the array's side
+            # (a box edge's near side, a decoy's end), which would kick the follower.
+            most = max(0.0005, s - self.last_s)
+            pos = max(self.track - most, min(self.track + most, pos))
+        self.last_s = s
         self.track = pos
         m.axis.add(s, odo.rotation_rad, pos, odo.x_m, odo.y_m)
         left, right = m.follower.command(pos, t, odo)
