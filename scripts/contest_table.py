@@ -1,30 +1,77 @@
 """The follow mode on the contest floors, over seeds: one row per floor.
 
-    python scripts/contest_table.py [--seeds 16]
+    python scripts/contest_table.py [--seeds 16] [--stubs]
 
 For each floor of mazes/contest/: how many runs ended ok (the chassis inside the stop box,
 stopped), the mean and worst course time, the most off-line time of any run, and the
-longest gap the firmware bridged (its own report, cm). docs/contest.md quotes it.
+longest gap the firmware bridged (its own report, cm). ``--stubs``: a small floor with
+one 8 cm fork stub, at 20-75 degrees to either side, over 3 seeds: runs ok, stubs backed
+out of. docs/contest.md quotes both.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
+import tomllib
 from pathlib import Path
 
 from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.robot.params import RobotParams
 from linefollow_sim.sim.loop import simulate
 from linefollow_sim.spec import FirmwareSpec, RunSpec
-from linefollow_sim.track import load_maze
+from linefollow_sim.track import load_maze, maze_from_mapping
 
 FLOORS = Path(__file__).resolve().parent.parent / "mazes" / "contest"
+
+
+STUB_FLOOR = """
+version = 2
+name = "stub"
+start = "S"
+goal = "T"
+edges = [["S", "T"]]
+decoys = [[[70, 30], [{x:.2f}, {y:.2f}]]]
+[[boxes]]
+role = "start"
+centre = [20, 30]
+size = [25, 40]
+[[boxes]]
+role = "stop"
+centre = [130, 30]
+size = [25, 40]
+[points]
+S = [10, 30]
+T = [140, 30]
+"""
+
+
+def stubs() -> None:
+    """The stub table (see the module's docstring)."""
+    firmware = FirmwareSpec("builtin", MissionParams(algorithm="follow"))
+    print("| stub angle | side | ok of 3 | backed out of |")
+    print("| --- | --- | --- | --- |")
+    for angle in (20, 30, 45, 60, 75):
+        for side, name in ((1, "left"), (-1, "right")):
+            a = math.radians(angle)
+            text = STUB_FLOOR.format(x=70 + 8 * math.cos(a), y=30 + side * 8 * math.sin(a))
+            maze = maze_from_mapping(tomllib.loads(text), "stub.toml")
+            ok = backs = 0
+            for seed in range(3):
+                r = simulate(RunSpec(maze, robot=RobotParams(), firmware=firmware, seed=seed))
+                ok += r.status == "ok"
+                backs += r.firmware.get("follow", {}).get("stubs_backed_out", 0)
+            print(f"| {angle} deg | {name} | {ok} | {backs} |")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=16, help="seeds 0..N-1 per floor")
+    ap.add_argument("--stubs", action="store_true", help="the fork-stub table instead")
     args = ap.parse_args()
+    if args.stubs:
+        stubs()
+        return
     print("| floor | ok | time, mean (worst) s | most off-line s | longest gap bridged cm |")
     print("| --- | --- | --- | --- | --- |")
     for path in sorted(FLOORS.glob("*.toml")):

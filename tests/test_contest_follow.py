@@ -180,3 +180,16 @@ def test_follow_on_an_image_track_with_its_boxes_found_in_the_picture(tmp_path):
     result = run_builtin(load_maze(path), 0, algorithm="follow")
     assert result.status == "ok", result.reason
     assert result.stop_box["inside"] and result.off_line["limit_s"] == 1.0
+
+
+def test_a_fork_stub_taken_is_backed_out_of():
+    """A 30 degree stub to the left: on seed 0 the robot takes it (deterministically);
+    the tape ends, it backs out to before the fork, turns to the other tape and goes on."""
+    a = math.radians(30)
+    stub = f"decoys = [[[70, 30], [{70 + 8 * math.cos(a):.2f}, {30 + 8 * math.sin(a):.2f}]]]"
+    result = run_builtin(small(stub), 0, algorithm="follow")
+    assert result.status == "ok", result.reason
+    assert result.firmware["follow"]["stubs_backed_out"] == 1
+    # Without backing out (no stub length), the same run ends lost at the stub's end.
+    stuck = run_builtin(small(stub), 0, algorithm="follow", contest=ContestParams(stub_m=0.0))
+    assert stuck.status == "lost"

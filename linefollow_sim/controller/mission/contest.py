@@ -60,6 +60,10 @@ class ContestParams(Params):
             "keep to the line it was on (false: the centroid of all the tape under the array, "
             "as the maze follower steers; for comparison)",
         ),
+        Param(
+            "stub_m", 0.15, "m", "the line lost this soon after a fork: a stub, back out of it",
+            lo=0.0, hi=1.0,
+        ),
         Param("start_edges", 1, "", "box edges crossed before the stop box's", lo=0, hi=10),
         Param(
             "box_length_m", 0.40, "m", "the rules' stop box length along the line", lo=0.05,
@@ -71,6 +75,7 @@ class ContestParams(Params):
     window_m: float
     edge_max_m: float
     keep_to_line: bool
+    stub_m: float
     start_edges: int
     box_length_m: float
 
@@ -101,8 +106,16 @@ class ContestPhase(Phase):
         self.last_s = 0.0  # the distance at the last position
         self.tail_to = 0.0  # past a box edge, hold the heading until the array is clear
         self.lateral = None  # each sensor's offset across the array (nominal), m, left +
+        self.fork_s: float | None = None  # where other tape beside the line was first seen
+        self.fork_last = 0.0  # ... and last seen
+        self.fork_side = 0  # which side it was on (+1 left)
+        self.prefer = 0  # backed out of a stub: take the tape on this side (+1 left)
+        self.prefer_to = 0.0  # ... until here
+        self.back_to: float | None = None  # backing up to here
+        self.backs = 0  # stubs backed out of
+        self.search_rad: float | None = None  # rotation where the turn to the other tape began
 
-    def _position(self, m, mask: int, offset) -> float | None:  # noqa: ANN001
+    def _position(self, m, s: float, mask: int, offset) -> float | None:  # noqa: ANN001
         """The line's position (m, left +) from the run of dark sensors nearest its last
         position, or None when no run is within the window (see the module's docstring).
         A run wider than the line (a fork stub still joined to it) is the line at its end
@@ -114,7 +127,7 @@ class ContestPhase(Phase):
             lateral = self.lateral = m.g.lateral_offsets_m()
         window = m.p.contest.window_m * (1 if self.gap_from is None else 2)
         n = len(lateral)
-        best = None  # (distance, high, low) of the nearest run, m
+        best = second = None  # (distance, high, low, ...) of the nearest run and the next
         runs = 0
         i = 0
         while i < n:
@@ -126,13 +139,19 @@ class ContestPhase(Phase):
                 j += 1
             hi, lo = max(lateral[i], lateral[j]), min(lateral[i], lateral[j])
             d = max(0.0, lo - self.track, self.track - hi)
+            if self.prefer and d <= 2 * window:  # after backing out of a stub
+                d = -self.prefer * 0.5 * (hi + lo)  # the run farthest on the other side
             if best is None or d < best[0]:
-                best = (d, hi, lo, i, j)
+                second, best = best, (d, hi, lo, i, j)
+            elif second is None or d < second[0]:
+                second = (d, hi, lo, i, j)
             runs += 1
             i = j + 1
         if best is None or best[0] > window:
             return None
         _, hi, lo, i, j = best
+        if second is not None and second[0] <= 3 * window:  # two tapes: a fork, a decoy
+            self._fork(s, 1 if second[1] + second[2] > hi + lo else -1)
         pitch = abs(lateral[0] - lateral[-1]) / max(1, n - 1)
         width = m.p.line_width_m
         if hi - lo > 2 * width + pitch:
@@ -145,7 +164,27 @@ class ContestPhase(Phase):
         # Wider: a stub still joined to the line; the line is at the end nearest it was.
         inset = max(0.0, 0.5 * (width - pitch))
         a, b = hi - inset, lo + inset
-        return a if abs(a - self.track) <= abs(b - self.track) else b
+        left = abs(a - self.track) <= abs(b - self.track)
+        if self.prefer:
+            left = self.prefer > 0
+        self._fork(s, -1 if left else 1)
+        return a if left else b
+
+    def _middle(self, m, mask: int) -> float | None:  # noqa: ANN001
+        """The middle of the dark run nearest the array's centre (m, left +), or None."""
+        lateral = self.lateral or m.g.lateral_offsets_m()
+        best = None
+        for i in range(len(lateral)):
+            if mask >> i & 1 and (best is None or abs(lateral[i]) < abs(best)):
+                best = lateral[i]
+        return best
+
+    def _fork(self, s: float, side: int) -> None:
+        """Other tape beside the line, on ``side`` (+1 left): where a fork began."""
+        if self.fork_s is None or s - self.fork_last > 0.05:
+            self.fork_s = s
+        self.fork_last = s
+        self.fork_side = side
 
     def _edge(self, m, mask: int) -> bool:  # noqa: ANN001
         """The whole array dark, or all of it but a sensor at one end (a box edge met a
@@ -163,6 +202,29 @@ class ContestPhase(Phase):
             m.status = FINISHED
             m.go("done")
             return STOP
+        if self.back_to is not None:  # backing out of a stub (s falls as the wheels reverse)
+            if s > self.back_to:
+                forward = m.hold_axis(0.25)
+                return Command(-forward[1], -forward[0])
+            if abs(m.speed.mps) > m.p.stopped_mps:
+                return STOP
+            # Backed out; turn towards the other tape until the array's middle is on it.
+            if self.search_rad is None:
+                self.search_rad = odo.rotation_rad
+            mid = self._middle(m, mask)
+            if mid is None or abs(mid) > 0.006:
+                if abs(odo.rotation_rad - self.search_rad) > m.p.max_search_rad:
+                    return m.fail("backed out of a fork stub and found no line beside it")
+                d = m.p.turn_slow_duty * self.prefer
+                return Command(-d, d)
+            self.back_to = None
+            self.search_rad = None
+            self.track = mid
+            self.prefer_to = s + c.stub_m + 0.05
+            m.axis.clear()
+            m.follower.reset()
+        if self.prefer and s > self.prefer_to:
+            self.prefer = 0
         if self._edge(m, mask):  # a box edge, or a filled box: hold the heading
             if self.dark_from is None:
                 self.dark_from = m.edge_s
@@ -181,7 +243,7 @@ class ContestPhase(Phase):
                     self._stop_box(m, self.dark_from)
             self.dark_from = None
             self.tail_to = s + m.p.line_width_m
-        pos = self._position(m, mask, offset)
+        pos = self._position(m, s, mask, offset)
         if pos == WIDE or (s < self.tail_to and pos is not None and abs(pos - self.track) > 0.005):
             # A box edge's first or last sensors: not the line, whose position is kept.
             if self.gap_from is None and self.dark_from is None:
@@ -193,6 +255,16 @@ class ContestPhase(Phase):
                 gap_from = self.gap_from = m.edge_s
                 m.axis.hold(s, odo.rotation_rad)
             if s - gap_from > c.gap_m and self.stop_at is None:
+                fork = self.fork_s
+                if fork is not None and gap_from - fork < c.stub_m and self.backs < 10:
+                    # The tape ended soon after a fork: a stub was taken. Back out to
+                    # before the fork and take the other tape.
+                    self.back_to = fork - 0.03
+                    self.prefer = self.fork_side
+                    self.backs += 1
+                    self.gap_from = None
+                    self.fork_s = None
+                    return STOP
                 return m.fail("lost the line: no tape for " + str(round(c.gap_m * 100, 1)) + " cm")
             return m.hold_axis(c.duty)
         if self.gap_from is not None:
@@ -221,6 +293,7 @@ class ContestPhase(Phase):
     def report(self) -> dict:
         return {
             "box_edges": self.edges,
+            "stubs_backed_out": self.backs,
             "stop_box_seen": self.stop_at is not None,
             "longest_gap_cm": round(self.longest_gap_m * 100, 2),
         }
