@@ -71,9 +71,11 @@ class OffLineMeter:
     def __init__(
         self, maze: Maze, floor: Floor, tick_s: float, reach_m: float, limit_s: float | None
     ) -> None:
-        self._near = near_line_grid(maze, floor, reach_m)
+        near = near_line_grid(maze, floor, reach_m)
+        self._near = near.astype(np.uint8).tobytes()  # flat: a bytes index is cheap per tick
         self._x0, _, _, self._y1 = floor.extent_m
-        self._rows, self._cols = self._near.shape
+        self._rows, self._cols = near.shape
+        self._inv_cell = 1.0 / CELL_M
         self._tick_s = tick_s
         self.reach_m = reach_m
         self.limit_s = limit_s  # None: only measured
@@ -85,16 +87,22 @@ class OffLineMeter:
         self._spell_from: float | None = None
         self._spell_ticks = 0
         self._limit_ticks = math.floor(limit_s / tick_s + 1e-9) if limit_s is not None else None
-        self._last: tuple[float, float] | None = None
+        self._last_x: float | None = None  # the last tick's position
+        self._last_y: float | None = None
 
     def on_line(self, x_m: float, y_m: float) -> bool:
-        r = int((self._y1 - y_m) / CELL_M)
-        c = int((x_m - self._x0) / CELL_M)
-        return 0 <= r < self._rows and 0 <= c < self._cols and bool(self._near[r, c])
+        """Whether the line lies within ``reach_m`` of world point (x, y)."""
+        fr = (self._y1 - y_m) * self._inv_cell
+        fc = (x_m - self._x0) * self._inv_cell
+        if fr < 0.0 or fc < 0.0:
+            return False
+        r, c = int(fr), int(fc)
+        return r < self._rows and c < self._cols and self._near[r * self._cols + c] != 0
 
     def tick(self, t_s: float, x_m: float, y_m: float) -> bool:
         """One control tick of the true robot; True once a spell is over the limit."""
-        last, self._last = self._last, (x_m, y_m)
+        last_x, last_y = self._last_x, self._last_y
+        self._last_x, self._last_y = x_m, y_m
         if self.on_line(x_m, y_m):
             self._spell_from = None
             return False
@@ -104,8 +112,8 @@ class OffLineMeter:
             self.spells += 1
         self._spell_ticks += 1
         self._ticks += 1
-        if last is not None:
-            self.distance_m += math.hypot(x_m - last[0], y_m - last[1])
+        if last_x is not None and last_y is not None:
+            self.distance_m += math.hypot(x_m - last_x, y_m - last_y)
         if self._spell_ticks * self._tick_s > self.longest_s:
             self.longest_s = self._spell_ticks * self._tick_s
             self.longest_from_s = self._spell_from
