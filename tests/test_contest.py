@@ -335,3 +335,10 @@ def test_no_boxes_in_the_picture_is_an_input_error(tmp_path, capsys):
     assert main(["check", str(path)]) == 2
     err = capsys.readouterr().err
     assert str(path) in err and "'boxes' = \"find\": found 0 box(es)" in err
+
+
+def test_check_lists_the_boxes(capsys):
+    assert main(["check", str(MAZES / "contest" / "contest_19mm.toml")]) == 0
+    out = capsys.readouterr().out
+    assert "start box 25 x 40 cm at (20, 30) cm" in out
+    assert "stop box 25 x 40 cm at (440, 50) cm" in out

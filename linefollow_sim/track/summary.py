@@ -32,8 +32,13 @@ def summarise(maze: Maze) -> dict[str, Any]:
     Section II's preference array solves loop-free mazes (a tree: every way leads back
     only the way it came); Section III's mapping also handles loops.
     """
-    if not maze.graph_known:
-        return _image_summary(maze)
+    out = _image_summary(maze) if not maze.graph_known else _graph_summary(maze)
+    if maze.boxes:  # a contest floor
+        out["boxes"] = [b.as_dict() for b in maze.boxes]
+    return out
+
+
+def _graph_summary(maze: Maze) -> dict[str, Any]:
     kinds = {k.value: 0 for k in PointKind}
     for p in maze.points:
         kinds[maze.kind(p).value] += 1
@@ -79,6 +84,19 @@ def _image_summary(maze: Maze) -> dict[str, Any]:
 
 def format_summary(s: dict[str, Any]) -> str:
     """The summary as a few lines of text."""
+    return "\n".join([_format(s)] + [_box_line(b) for b in s.get("boxes", [])])
+
+
+def _box_line(b: dict[str, Any]) -> str:
+    w, length = b["size_cm"]
+    x, y = b["centre_cm"]
+    return (
+        f"  {b['role']} box {w:g} x {length:g} cm at ({x:g}, {y:g}) cm, heading "
+        f"{b['heading_deg']:g} deg (a contest floor: --algorithm follow)"
+    )
+
+
+def _format(s: dict[str, Any]) -> str:
     if s.get("graph") is False:
         race = f"; a race of {s['laps']} laps" if s["laps"] else ""
         return "\n".join(
