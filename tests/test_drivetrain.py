@@ -232,3 +232,48 @@ def test_edge_jitter_displaces_every_crossing_on_its_own_not_once_a_turn():
     assert float(np.std(turns[1:] - turns[:-1])) > 0.1  # not the same each turn
     poles = EncoderParams(pole_spread_counts=0.1).draw_poles(np.random.default_rng(2))
     assert len(poles) == 12  # uneven poles alone: the same every turn
+
+
+@pytest.mark.parametrize("core", CORES)
+def test_a_held_wheel_draws_its_stall_current_times_the_duty(floor, core):
+    """Stiction holds the wheels below the deadband: no back-EMF, so I = I_stall x d;
+    and at the first instant of a full duty from rest, the stall current itself."""
+    friction = 0.056 * MotorParams().stall_torque_nm
+    w = _world(_robot(friction_torque_nm=friction), floor, core)
+    assert w.motor_currents_a(1.0, -1.0) == (0.67, -0.67)  # at rest: stall, either way
+    w.set_duties(0.05, 0.05)
+    w.advance(500)
+    assert w.encoder_counts() == (0, 0)  # held
+    assert w.motor_currents_a(0.05, 0.05) == pytest.approx((0.05 * 0.67, 0.05 * 0.67))
+
+
+@pytest.mark.parametrize("core", CORES)
+def test_at_free_speed_a_motor_draws_what_its_friction_costs(floor, core):
+    """Free running on the flat (no caster drag): the motor's torque is its gearbox
+    friction, so its current is the no-load current, I_stall x friction / stall."""
+    from linefollow_sim.robot.params import ChassisParams
+
+    motor = replace(MotorParams(), friction_torque_nm=0.0018, speed_mismatch=0.0)
+    robot = replace(
+        RobotParams(), motor=motor, chassis=replace(ChassisParams(), caster_drag_n_per_mps=0.0)
+    )
+    w = _world(robot, floor, core)
+    w.set_duties(1.0, 1.0)
+    w.advance(2000)
+    no_load = motor.stall_current_a * motor.friction_torque_nm / motor.stall_torque_nm
+    left, right = w.motor_currents_a(1.0, 1.0)
+    assert left == pytest.approx(no_load, rel=0.05) and right == pytest.approx(no_load, rel=0.05)
+    assert no_load == pytest.approx(0.037, abs=0.001)  # Pololu's MP 6V: ~40 mA free-run
+
+
+def test_the_report_gives_each_motor_s_mean_and_peak_current():
+    from tests.conftest import report_builtin
+
+    report = report_builtin(load_maze(MAZES / "corners.toml"), follower="paper")
+    motors = report["motors"]
+    assert motors["stall_current_a"] == 0.67
+    for side in ("left", "right"):
+        mean, peak = motors[side]["mean_current_a"], motors[side]["peak_current_a"]
+        # Driving at a fraction of full duty: a few tenths of stall on average, and a
+        # peak (a start or a brake from speed) below the stall current.
+        assert 0.02 < mean < peak <= 0.67

@@ -112,6 +112,21 @@ def _plan_report(plan: dict[str, Any]) -> dict[str, Any]:
     }
 
 
+def motors_report(result: RunResult) -> dict[str, Any]:
+    """Each motor's current over the run (A), from the log's rows (every ``log_period_s``,
+    each the current as that tick's duty takes effect): the mean of its size, its peak
+    size, and the stall current it is the fraction of (negative currents brake)."""
+    log = result.log
+    out: dict[str, Any] = {"stall_current_a": result.spec.robot.motor.stall_current_a}
+    for side, col in (("left", log.left_current_a), ("right", log.right_current_a)):
+        size = np.abs(col)
+        out[side] = {
+            "mean_current_a": round(float(size.mean()), 4) if len(size) else None,
+            "peak_current_a": round(float(size.max()), 4) if len(size) else None,
+        }
+    return out
+
+
 def build_report(result: RunResult) -> dict[str, Any]:
     """The report dictionary for one run (JSON-ready; deterministic but for wall time)."""
     spec = result.spec
@@ -218,6 +233,7 @@ def build_report(result: RunResult) -> dict[str, Any]:
     report["end"] = end_report(result)
     report["score"] = score_report(report)
     report["robot_truth"] = result.truth
+    report["motors"] = motors_report(result)
     report["spec"] = spec.to_dict()
     return report
 

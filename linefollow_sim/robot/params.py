@@ -220,6 +220,12 @@ class MotorParams(_Checked):
         0.0, "rad", "gear backlash at the wheel: the dead angle between motor and wheel",
         0.0, 0.5, "30:1 micro metal gearmotor class: 1-3 degrees (assumed)",
     )  # fmt: skip
+    # A DC motor's current is its torque over k_t: I = stall_current x (duty - w / w_nl)
+    # on the same line as the torque (negative: the motor brakes, current flows back).
+    stall_current_a: float = _p(
+        0.67, "A", "stall current at full duty (the report's motor current)", 0.001, 100.0,
+        "Pololu micro metal gearmotor table, MP 6V: 0.67 A stall (extrapolated)",
+    )  # fmt: skip
     # The battery's voltage falls as it discharges (NiMH under a motor load): the motors'
     # voltage is duty x battery, so their torque and speed fall with it.
     battery_sag_per_min: float = _p(
@@ -234,6 +240,12 @@ class MotorParams(_Checked):
         if not self.battery_sag_per_min:
             return 1.0
         return max(self.battery_min_fraction, 1.0 - self.battery_sag_per_min * t_s / 60.0)
+
+    def current_a(self, duty: float, omega_radps: float, no_load_radps: float) -> float:
+        """The motor's current (A) at ``duty`` (after the battery's sag) and motor speed
+        ``omega_radps`` (at the wheel's scale): the torque line over k_t. At stall it is
+        ``stall_current_a x duty``; at free speed what friction costs."""
+        return self.stall_current_a * (duty - omega_radps / no_load_radps)
 
     def no_load_speeds_radps(self) -> tuple[float, float]:
         """(left, right) no-load wheel speeds in rad/s; right / left = 1 + speed_mismatch."""

@@ -87,6 +87,7 @@ class World:
         load = ch.mass_kg * GRAVITY_MPS2 * ch.wheel_load_fraction / 2
         wh = params.wheel
         w_left, w_right = params.motor.no_load_speeds_radps()
+        self._no_load = w_left, w_right
         common: dict[str, Any] = dict(
             stall_torque_nm=params.motor.stall_torque_nm,
             inertia_kgm2=params.wheel.inertia_kgm2,
@@ -265,6 +266,19 @@ class World:
             left, _, right, _ = self._core.wheels()
             return left, right
         return self.left.omega_radps, self.right.omega_radps
+
+    def motor_currents_a(self, left_duty: float, right_duty: float) -> tuple[float, float]:
+        """(left, right) motor currents (A) as ``left_duty``, ``right_duty`` take effect
+        now (the battery's sag applied), from the motors' speeds: the torque line over
+        k_t, so a held wheel draws its stall current x duty. Called at the log's rows,
+        not every step: the tick stays as it is."""
+        m = self.params.motor
+        v = m.battery_fraction(self.steps * self.dt_s) if self._sag else 1.0
+        w_left, w_right = self.wheel_speeds_radps()
+        nl_left, nl_right = self._no_load
+        return m.current_a(left_duty * v, w_left, nl_left), m.current_a(
+            right_duty * v, w_right, nl_right
+        )
 
     def pose(self) -> tuple[float, float, float]:
         """True (x_m, y_m, heading_rad) of the axle midpoint."""

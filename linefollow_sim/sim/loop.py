@@ -223,6 +223,7 @@ class _Run:
                     ir,
                     self.stage_name,
                     link.pose,
+                    world.motor_currents_a(left, right),
                 )
             if not running:
                 if not self._stage_over(link, t, x, y):

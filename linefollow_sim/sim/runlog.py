@@ -30,6 +30,7 @@ class RunLog:
         # The columns as numpy arrays, filled by finish().
         self.t_s = self.x_m = self.y_m = self.heading_rad = np.zeros(0)
         self.left_duty = self.right_duty = np.zeros(0)
+        self.left_current_a = self.right_current_a = np.zeros(0)
         self.est_x_m = self.est_y_m = self.est_heading_rad = np.zeros(0)
         self.phase = self.stage = self.left_counts = self.right_counts = np.zeros(0, np.int64)
         self.ir_raw = np.zeros((0, sensor_count), np.int16)
@@ -58,7 +59,10 @@ class RunLog:
         ir_raw: tuple[int, ...],
         stage: str,
         estimate: tuple[float, float, float],
+        currents_a: tuple[float, float] = (0.0, 0.0),
     ) -> None:
+        """One row. ``currents_a``: the (left, right) motor currents as the row's duties
+        take effect (A; the world's ``motor_currents_a``)."""
         c, n = self._cols, self._ints
         c["t_s"].append(t_s)
         c["x_m"].append(pose[0])
@@ -66,6 +70,8 @@ class RunLog:
         c["heading_rad"].append(pose[2])
         c["left_duty"].append(duties[0])
         c["right_duty"].append(duties[1])
+        c["left_current_a"].append(currents_a[0])
+        c["right_current_a"].append(currents_a[1])
         c["est_x_m"].append(estimate[0])
         c["est_y_m"].append(estimate[1])
         c["est_heading_rad"].append(estimate[2])
@@ -108,6 +114,8 @@ _FLOATS = (
     "heading_rad",
     "left_duty",
     "right_duty",
+    "left_current_a",
+    "right_current_a",
     "est_x_m",
     "est_y_m",
     "est_heading_rad",
