@@ -151,3 +151,97 @@ def test_both_cores_read_rc_sensors_on_a_board_bit_for_bit(robot_file, floor):
         out[core] = readings
     assert out["python"] == out["compiled"]
     assert any(1024 in r[5] for r in out["python"]) and any(max(r[5]) < 1024 for r in out["python"])
+
+
+def _rc_time_us(reflectance: float) -> float:
+    """The RC model's discharge time (docs/physics.md), defaults, no spread or noise."""
+    ir = IRArrayParams(kind="rc")
+    k = ir.rc_dark_fraction
+    return min(ir.rc_timeout_counts, ir.rc_white_us * (1 + k) / (reflectance + k))
+
+
+def test_rc_times_are_linearised_so_half_a_footprint_on_the_tape_reads_half():
+    """A discharge time is inverse to the light received: half covered reads ~300 us of
+    1024, a fifth of the way on a linear calibration. Linear in 1 / t, it reads half."""
+    from linefollow_sim.controller.calibration import SensorCalibration
+
+    white, tape = 0.85, 0.05
+    half = _rc_time_us(0.5 * (white + tape))
+    for rc, expect in ((False, (150, 250)), (True, (450, 550))):
+        cal = SensorCalibration(1, rc=rc, adc_max=1024)
+        for r in [white] * 8 + [tape] * 8:  # the sweep: floor, then tape
+            cal.update((round(_rc_time_us(r)),))
+        assert expect[0] < cal.calibrated((round(half),))[0] < expect[1]
+    assert 250 < half < 350  # the raw time: far below the midpoint of 170..1024
+
+
+def test_the_firmware_is_told_the_sensors_kind():
+    robot = load_robot_params(ROBOTS / "pololu-3pi-2040.toml")
+    g = robot.nominal_geometry()
+    assert g.sensor_kind == "rc" and g.adc_max == 1024
+    assert RobotParams().nominal_geometry().sensor_kind == "analog"
+
+
+def test_a_board_reads_a_branch_where_its_rearmost_sensors_are():
+    g = load_robot_params(ROBOTS / "pololu-3pi-2040.toml").nominal_geometry()
+    assert g.branch_offset_m() == 0.026 and g.sensor_offset_m == 0.04
+    assert math.degrees(g.max_bearing_rad()) == pytest.approx(53.4, abs=0.1)
+    row = RobotGeometry()
+    assert row.branch_offset_m() == row.sensor_offset_m
+    assert math.degrees(row.max_bearing_rad()) < 45.0  # within min_turn_rad: unchanged
+
+
+def _board_sensor():
+    from linefollow_sim.controller.calibration import SensorCalibration
+    from linefollow_sim.controller.line_sensor import LineSensor
+
+    cal = SensorCalibration(5)
+    for frame in [(100,) * 5] * 8 + [(900,) * 5] * 8:
+        cal.update(frame)
+    return LineSensor(cal, BOARD.sensor_y_m, BOARD.sensor_x_m)
+
+
+def test_a_board_s_front_sensors_hold_a_branch_until_the_rear_ones_reach_it():
+    """The middle three sit 14 mm ahead of the outer pair: driving over a branch, sensor 1
+    leaves it before sensor 0 reaches it (a 19 mm tape met at an angle); held for its
+    14 mm, the left half reads dark at once, as on a row."""
+    dark, light = 900, 100
+    line = _board_sensor()
+    # Sensor 1 on the branch from 0 to 10 mm, sensor 0 (14 mm behind) from 12 mm on.
+    left_half_seen = False
+    for mm in range(0, 25):
+        s1 = dark if mm < 10 else light
+        s0 = dark if mm >= 12 else light
+        mask, _ = line.sense((s0, s1, dark, light, light), mm * 0.001, 0.0)
+        left_half_seen |= mask & 0b11 == 0b11
+        if mm >= 24:  # 14 mm after sensor 1 left the tape: its hold has lapsed
+            assert not mask & 0b10
+    assert left_half_seen
+    # Without the hold (a row: no forward offsets) the half is never dark at once.
+    row = _board_sensor()
+    row._hold = []
+    seen = False
+    for mm in range(0, 25):
+        raw = (dark if mm >= 12 else light, dark if mm < 10 else light, dark, light, light)
+        seen |= row.sense(raw, mm * 0.001, 0.0)[0] & 0b11 == 0b11
+    assert not seen
+
+
+def test_a_held_reading_lapses_when_the_robot_turns_in_place():
+    dark, light = 900, 100
+    line = _board_sensor()
+    line.sense((light, dark, dark, light, light), 0.0, 0.0)
+    assert line.sense((light, light, dark, light, light), 0.001, 0.05)[0] & 0b10  # held
+    assert not line.sense((light, light, dark, light, light), 0.001, 0.2)[0] & 0b10
+
+
+@pytest.mark.parametrize("follower", ["pid", "bangbang", "paper"])
+def test_the_3pi_2040_board_maps_corners_with_every_follower(follower):
+    """RC times linearised, the branch read at the outer pair, the turn past its bearing."""
+    from tests.conftest import report_builtin
+
+    robot = load_robot_params(ROBOTS / "pololu-3pi-2040.toml")
+    report = report_builtin(load_maze(MAZES / "corners.toml"), 0, robot=robot, follower=follower)
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"] and report["truth"]["path_optimal"]
+    assert report["truth"]["max_point_error_cm"] < 5.0

@@ -30,8 +30,9 @@ The adapter maps Pololu's library onto the run contract at a fixed 2 ms period:
   kept in whole seconds and microseconds (small ints, no heap): ``ticks_us`` wraps
   every 2**30 us (17.9 min) and ``ticks_diff`` is right only within half of that, so a
   difference from the start would jump after 536.9 s;
-- IR: ``LineSensors.read()`` (five RC discharge times, 0..1024, 1024 a timeout, dark
-  high) is ``Frame.ir_raw``, clipped to the firmware's 0..1023; the next reading is
+- IR: ``LineSensors.read()`` (five RC discharge times in us, 0..1024, 1024 a timeout,
+  dark high) is ``Frame.ir_raw`` as it is (the firmware is told ``sensor_kind = "rc"``
+  and ``adc_max = 1024``: it linearises the times itself); the next reading is
   started (``start_read()``) as soon as one is read, as Pololu's own line follower does,
   so the PIO reads (about 1.06 ms) while the control code runs and ``read()`` returns at
   once: the control code has its whole tick;
@@ -54,7 +55,7 @@ from linefollow_sim.controller.contract import Frame, RobotGeometry
 
 CONTROL_PERIOD_US = 2000  # the simulator's 500 Hz control tick
 MAX_SPEED = 6000  # Motors.set_speeds range (Pololu: MAX_SPEED = 6000)
-IR_MAX = 1023  # RC timeouts read 1024; the firmware's ADC range is 0..1023
+IR_MAX = 1024  # an RC read's timeout (Pololu's ir_sensors.py TIMEOUT): the largest reading
 DEBOUNCE_US = 10000  # Pololu's Button.debounce_ms = 10
 CONFIG = "linefollow.json"  # beside this file, in the robot's working directory
 
@@ -66,6 +67,11 @@ GEOMETRY = RobotGeometry(
     sensor_pitch_m=0.012,
     sensor_offset_m=0.04,
     adc_max=IR_MAX,
+    # The board's layout (robot.toml's [ir]): the outer pair 26 mm ahead of the axle,
+    # the middle three 40 mm; sensor 0 (DN1) leftmost.
+    sensor_x_m=(0.026, 0.040, 0.040, 0.040, 0.026),
+    sensor_y_m=(0.035, 0.012, 0.0, -0.012, -0.035),
+    sensor_kind="rc",
 )
 # The built-in firmware's parameters unless the config says otherwise: no per-junction
 # records for a report (about 100 kB at 60 junctions on MicroPython's heap); it drives

@@ -15,6 +15,13 @@ reads the sweep's high extreme and a white line on a black board its low one. Wh
 line is told (``set_polarity``) or found from the sweep (``sweep_polarity``): each sensor
 spends most of the sweep over the floor, so the line is the minority extreme, the one the
 sweep's mean reading lies farther from. Calibrated 0 is always the floor, 1000 the line.
+An RC sensor (``rc``: Pololu's QTR-RC, the 3pi+ 2040's) reads a discharge time t, which
+is inverse to the light the sensor receives (its phototransistor's current): half a
+sensor's footprint over black tape reads about 300 us of 1024, not the midpoint. Each
+reading is taken as ``adc_max x (1 - (adc_max / 8) / t)`` first (``linear``): linear in
+1 / t, so in the light received and the tape's cover, on a scale like an ADC's counts
+(the floor's 170 us about 250, a timeout about 900); the calibration then maps it to
+0..1000 as it does an ADC's counts, and half a footprint over the tape reads about 500.
 """
 
 DARK = "dark"  # the line reads darker than the floor (black tape on a white board)
@@ -27,8 +34,11 @@ _STEP_CAP = 100  # a tick's change larger than this is the sensor crossing an ed
 class SensorCalibration:
     """Running floor/tape levels and noise per sensor; the mapping to calibrated 0..1000."""
 
-    def __init__(self, count: int) -> None:
+    def __init__(self, count: int, rc: bool = False, adc_max: int = 1023) -> None:
         self.count = count
+        self.rc = rc  # readings are RC discharge times: linearised first (``linear``)
+        self._rc_max = float(adc_max)
+        self._rc_k = adc_max * adc_max / 8.0
         self.minimum: list = [1 << 30] * count
         self.maximum: list = [-1] * count
         self._recent: list = []  # the last _TAPS raw frames
@@ -42,8 +52,18 @@ class SensorCalibration:
         self._gains: list | None = None
         self._gains_for: list | None = None
 
+    def linear(self, raw: tuple) -> tuple:
+        """The readings on a scale linear in the light received: an RC sensor's times
+        as ``adc_max - adc_max^2 / (8 t)`` (inverse in t), an ADC's counts as they are."""
+        if not self.rc:
+            return raw
+        top, k = self._rc_max, self._rc_k
+        return tuple(top - k / (t if t > 1 else 1) for t in raw)
+
     def update(self, raw: tuple) -> None:
         """Widen the levels with one frame of raw readings."""
+        if self.rc:
+            raw = self.linear(raw)
         recent = self._recent
         recent.append(raw)
         if len(recent) > _TAPS:
@@ -127,6 +147,8 @@ class SensorCalibration:
 
     def calibrated(self, raw: tuple) -> list:
         """Readings mapped to 0..1000 (clipped)."""
+        if self.rc:
+            raw = self.linear(raw)
         out = []
         for v, lo, k in zip(raw, self.origin(), self.gains()):
             c = int((v - lo) * k)

@@ -82,6 +82,16 @@ class RobotGeometry(Params):
             lo=-0.5,
             hi=0.5,
         ),  # fmt: skip
+        # How the sensors are read: an ADC's voltage (counts rise with darkness, about
+        # linearly in the tape's cover) or an RC discharge time (Pololu's QTR-RC and the
+        # 3pi+ 2040's: the time is inverse to the light received, adc_max a timeout).
+        Param(
+            "sensor_kind",
+            "analog",
+            "",
+            "analog (an ADC) or rc (a discharge time, us)",
+            choices=("analog", "rc"),
+        ),  # fmt: skip
     )
     wheel_diameter_m: float
     counts_per_wheel_rev: float
@@ -92,6 +102,7 @@ class RobotGeometry(Params):
     adc_max: int
     sensor_x_m: tuple
     sensor_y_m: tuple
+    sensor_kind: str
 
     def validate(self) -> None:
         n = self.sensor_count
@@ -112,6 +123,24 @@ class RobotGeometry(Params):
             return self.sensor_y_m
         mid = (self.sensor_count - 1) / 2
         return tuple((mid - i) * self.sensor_pitch_m for i in range(self.sensor_count))
+
+    def branch_offset_m(self) -> float:
+        """How far ahead of the axle the array reads a side branch (m): a branch is half
+        the array dark at once, which its rearmost sensor decides, beginning and ending
+        there. On a row, ``sensor_offset_m``; on the 3pi+ 2040's board, the outer pair's
+        26 mm, not the middle three's 40."""
+        if self.sensor_x_m:
+            return min(self.sensor_x_m)
+        return self.sensor_offset_m
+
+    def max_bearing_rad(self) -> float:
+        """The largest angle off straight ahead at which a sensor sits, seen from the
+        axle (rad): turning in place, that sensor crosses the line straight on after
+        turning this far (QTR-8A's row: 40 degrees; the 3pi+ 2040's outer pair: 53)."""
+        return max(
+            math.atan2(abs(y), x)
+            for x, y in zip(self.forward_offsets_m(), self.lateral_offsets_m())
+        )
 
     def forward_offsets_m(self) -> tuple:
         """Each sensor's distance ahead of the axle (m): all ``sensor_offset_m`` on a row."""

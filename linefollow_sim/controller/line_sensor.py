@@ -22,9 +22,21 @@ from each sensor's measured noise so that a noisy ADC neither invents tape nor f
 - a sensor is dark above ``DARK_THRESHOLD`` plus a hysteresis of two noise deviations,
   and stays dark until it falls below ``DARK_THRESHOLD`` less the same: a symmetric band,
   so the midpoint of a crossing (the junction centre) does not move.
+
+A board whose sensors are not one row (the 3pi+ 2040's: the outer pair 14 mm behind the
+middle three) sees a branch with its front sensors first: half the array is dark at once
+only while the front sensor is still on the tape as the rear one reaches it (5 mm of a
+19 mm tape, less when the line is met at an angle). So each sensor ahead of the rearmost
+keeps reading dark in the mask for as far of travel as it is ahead of it (``hold``), as
+long as the robot does not rotate more than ``HOLD_ROTATION_RAD`` meanwhile (turning in
+place, where travel stands still and a held reading would go stale): the mask then reads
+as a row at the rearmost sensors, where the mission reads a branch
+(``RobotGeometry.branch_offset_m``). The line's position stays the live one.
 """
 
 from linefollow_sim.controller.calibration import SensorCalibration
+
+HOLD_ROTATION_RAD = 0.1  # a held reading lapses once the robot has turned this far
 
 DARK_THRESHOLD = 500  # calibrated value (0..1000) above which a sensor is over tape
 PRESENT_THRESHOLD = 150  # above this (or six noise deviations): some tape under the sensor
@@ -34,9 +46,16 @@ WEIGHT_FLOOR = 30  # above this (or four noise deviations) a reading weighs in t
 class LineSensor:
     """Turns raw readings into (dark mask, line offset) with a calibration."""
 
-    def __init__(self, calibration: SensorCalibration, lateral_m: tuple) -> None:
+    def __init__(
+        self, calibration: SensorCalibration, lateral_m: tuple, forward_m: tuple = ()
+    ) -> None:
         self.calibration = calibration
         self._lateral = lateral_m
+        # Each sensor's distance ahead of the rearmost (m): how far its reading is held.
+        rear = min(forward_m) if forward_m else 0.0
+        self._hold = [x - rear for x in forward_m] if forward_m and max(forward_m) > rear else []
+        self._dark_s = [-1e9] * len(self._hold)  # where each sensor last read dark (m)
+        self._dark_rot = [0.0] * len(self._hold)  # and the rotation then (rad)
         self._mask = 0
         self._tuned: list | None = None  # the calibration scale the thresholds were set for
         self._present: list = []
@@ -59,12 +78,16 @@ class LineSensor:
             self._dark_off.append(DARK_THRESHOLD - band)
         self._tuned = scale
 
-    def sense(self, raw: tuple) -> tuple:
+    def sense(self, raw: tuple, s_m: float = 0.0, rotation_rad: float = 0.0) -> tuple:
         """(mask, offset): bit i of mask set when sensor i (0 = leftmost) is dark; offset is
         the weighted line position across the array in m, left positive, None if no tape.
         Readings below a sensor's noise floor do not count towards the position.
+        ``s_m``, ``rotation_rad``: the distance driven and the rotation (odometry), for a
+        board's held readings (see the module's docs; a row ignores them).
         """
         cal = self.calibration
+        if cal.rc:
+            raw = cal.linear(raw)
         scale = cal.scale()
         if scale is not self._tuned:
             self._tune(scale)
@@ -101,7 +124,23 @@ class LineSensor:
             bit <<= 1
         self._mask = mask
         self.darkness = darkness
+        if self._hold:
+            mask = self._held(mask, s_m, rotation_rad)
         return mask, (moment / total if seen else None)
+
+    def _held(self, mask: int, s_m: float, rotation_rad: float) -> int:
+        """``mask`` with each front sensor's dark reading held for its distance ahead of
+        the rearmost sensor, while the robot drives on without turning."""
+        hold, dark_s, dark_rot = self._hold, self._dark_s, self._dark_rot
+        for i in range(len(hold)):
+            if mask >> i & 1:
+                dark_s[i] = s_m
+                dark_rot[i] = rotation_rad
+            elif 0.0 <= s_m - dark_s[i] < hold[i]:
+                turned = rotation_rad - dark_rot[i]
+                if -HOLD_ROTATION_RAD < turned < HOLD_ROTATION_RAD:
+                    mask |= 1 << i
+        return mask
 
 
 def dark_runs(mask: int, count: int) -> list:

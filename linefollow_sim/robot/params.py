@@ -440,6 +440,7 @@ class RobotParams:
             adc_max=self.ir.adc_max,
             sensor_x_m=self.ir.sensor_x_m,
             sensor_y_m=self.ir.sensor_y_m,
+            sensor_kind=self.ir.kind,
         )
 
 

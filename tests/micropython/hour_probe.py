@@ -36,7 +36,7 @@ class HourProbe:
         if frame[4]:
             self.presses += 1
         for v in frame[1]:
-            if v < 0 or v > 1023:
+            if v < 0 or v > 1024:  # RC times, 1024 a timeout
                 self.bad_ir += 1
         self.n += 1
         if self.n >= self.ticks:

@@ -77,7 +77,7 @@ class CrossingPhase(Phase):
         else:
             if mask:
                 self.ways.add(STRAIGHT)
-            centre_s = 0.5 * (self.begin_s + self.end_s) + m.g.sensor_offset_m
+            centre_s = 0.5 * (self.begin_s + self.end_s) + m.branch_offset_m
             choice = decide(m, t, frozenset(self.ways), centre_s - s, self.axle_side_m(m))
             if m.status != RUNNING:
                 return STOP

@@ -100,8 +100,10 @@ class Mission:
         self.p = params
         self.navigator = navigator if navigator is not None else navigator_for(params)
         self.odo = self.new_odometry()
-        self.calibration = SensorCalibration(geometry.sensor_count)
-        self.line = LineSensor(self.calibration, geometry.lateral_offsets_m())
+        self.calibration = SensorCalibration(
+            geometry.sensor_count, geometry.sensor_kind == "rc", geometry.adc_max
+        )
+        self.line = LineSensor(self.calibration, geometry.lateral_offsets_m(), geometry.sensor_x_m)
         self.follower = follower_for(params)
         n = geometry.sensor_count
         self.mid_sensor = (n - 1) / 2
@@ -119,6 +121,11 @@ class Mission:
             geometry.sensor_offset_m - params.line_width_m / 2 - params.brake_lead_m - 0.003,
         )
         self.probe_from_m = min(params.probe_from_m, 0.5 * self.probe_m)
+        self.branch_offset_m = geometry.branch_offset_m()  # where the array reads a branch
+        # A turn takes a line no sooner than 5 degrees past the angle at which the outermost
+        # sensor crosses the line straight on (a board's outer pair sits 53 degrees out;
+        # a QTR-8A row's 40, within min_turn_rad's 45).
+        self.min_turn_rad = max(params.min_turn_rad, geometry.max_bearing_rad() + math.radians(5.0))
         self.stage = EXPLORE
         self.status = RUNNING
         self.reason = ""
@@ -205,7 +212,7 @@ class Mission:
         if self.phase == "calibrate":
             cmd = self.calibrating.step(self, frame[1])
         else:
-            mask, offset = self.line.sense(frame[1])
+            mask, offset = self.line.sense(frame[1], s, odo.rotation_rad)
             cmd = self._current.step(self, t, s, mask, offset)
         return self.slew.limit(cmd, t)
 

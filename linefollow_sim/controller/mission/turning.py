@@ -128,7 +128,7 @@ class TurnPhase(Phase):
         self.start_rad = m.axis.held_rad
         m.axis.clear()
         back = way == BACK
-        self.min_rad = m.p.min_back_rad if back else m.p.min_turn_rad
+        self.min_rad = m.p.min_back_rad if back else m.min_turn_rad
         self.max_rad = m.p.max_back_rad if back else m.p.max_turn_rad
         self.aim_rad = None
         self.was_blind = self.blind

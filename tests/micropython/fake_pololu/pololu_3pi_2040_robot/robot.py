@@ -179,7 +179,7 @@ class LineSensors:
         ir = PLAYER.ir()
         for k in range(5):  # read_line(): every value rewritten, in the same array
             v = ir[k]
-            self._data[k] = TIMEOUT if v >= TIMEOUT - 1 else v  # saturated: timed out
+            self._data[k] = TIMEOUT if v >= TIMEOUT else v  # the RC model's own 1024: timed out
         self._state = _DONE
         return self._data
 
