@@ -153,3 +153,36 @@ def test_calibration_recovers_the_constants_from_synthetic_data():
     for length, seg in data:
         shifted = seg.left_m - (cal.tape_end_lag_m - 0.003) - cal.creep_lag_s * seg.end_mps
         assert eq1_left_m(shifted, seg.n_right, seg.n_left, cal) == pytest.approx(length, abs=2e-4)
+
+
+def test_calibration_fits_the_distance_each_rotation_costs_the_odometry():
+    """Backlash at each stop: the encoders miss a distance per corrective rotation. Lines
+    whose rotation counts do not grow exactly with their length tell it apart from the
+    scale and offset; the odometry estimate then takes it off per rotation."""
+    base = 0.085
+    truth = {
+        "c_left": 0.985,
+        "c_right": 0.975,
+        "f_c": 0.017,
+        "k": -0.2 * base,
+        "lag": 0.002,
+        "creep_s": 0.0,
+        "scale": 0.998,
+        "base": base,
+    }
+    per_rotation = -0.0003  # the wheels roll 0.3 mm on through the play at each rotation
+    data = []
+    for length, n in ((0.12, 1), (0.2, 6), (0.35, 5), (0.5, 12), (0.7, 11), (0.9, 20), (1.2, 22)):
+        seg = _synthetic(length, n, n, truth)
+        seg.dy_m += per_rotation * 2 * n / truth["scale"]
+        data.append((length, seg))
+    start = DistanceCalibration(h_m=0.005, speed_ratio=1.03, wheel_base_m=base)
+    cal = fit_calibration(data, start, default_lag_m=0.003)
+    assert cal.odometry_per_rotation_m * truth["scale"] == pytest.approx(per_rotation, rel=1e-3)
+    for length, seg in data:
+        shifted = seg.dy_m - (cal.tape_end_lag_m - 0.003)
+        seg.dy_m = shifted
+        assert estimate_m(seg, "odometry", cal) == pytest.approx(length, abs=1e-6)
+    # Rotations growing exactly with the length: not fitted (the scale explains them).
+    collinear = [(L, _synthetic(L, round(20 * L), round(20 * L), truth)) for L in (0.2, 0.5, 1.0)]
+    assert fit_calibration(collinear, start, 0.003).odometry_per_rotation_m == 0.0

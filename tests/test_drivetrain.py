@@ -277,3 +277,15 @@ def test_the_report_gives_each_motor_s_mean_and_peak_current():
         # Driving at a fraction of full duty: a few tenths of stall on average, and a
         # peak (a start or a brake from speed) below the stall current.
         assert 0.02 < mean < peak <= 0.67
+
+
+def test_the_calibration_sweep_turns_through_a_deadband_twice_the_datasheet_s():
+    """Gearbox friction 0.0036 N m: below a duty of 0.11 the wheels stand; the sweep's
+    slowest duty (0.06) is raised while its encoders stand still, and the run goes on."""
+    from tests.conftest import run_builtin
+
+    robot = _robot(friction_torque_nm=0.0036)
+    result = run_builtin(load_maze(MAZES / "corners.toml"), 0, robot=robot, follower="paper")
+    phases = {result.log.phase_name(i) for i in range(len(result.log))}
+    assert "follow" in phases  # past the calibration
+    assert result.status == "ok", result.reason

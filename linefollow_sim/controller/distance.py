@@ -155,6 +155,19 @@ class DistanceCalibration(Params):
             lo=0.5,
             hi=2.0,
         ),
+        # Gear backlash: at each of the follower's stops the wheels roll on through the
+        # play while the encoders on the motors stand, and the stop-pivot-go of a
+        # corrective rotation reverses the torque on both wheels: a distance per rotation
+        # the encoders miss (or, the play taken up again, count twice).
+        Param(
+            "odometry_per_rotation_m",
+            0.0,
+            "m",
+            "odometry's encoder distance per corrective rotation the ground did not see "
+            "(fitted: backlash taken up at each stop)",
+            lo=-0.05,
+            hi=0.05,
+        ),
         Param(
             "follower",
             "",
@@ -181,6 +194,7 @@ class DistanceCalibration(Params):
     wheel_base_scale: float
     raw_scale: float
     odometry_scale: float
+    odometry_per_rotation_m: float
 
     def radii_m(self) -> tuple:
         """(R_left, R_right) of the wheels' arcs by eq. (3); inf when the motors match."""
@@ -301,5 +315,6 @@ def estimate_m(segment: Segment, estimator: str, cal: DistanceCalibration) -> fl
     if estimator == "eq8":
         return eq8_left_m(wl, n_r, n_l, cal)
     if estimator == "odometry":
-        return cal.odometry_scale * odometry_projection_m(segment.dx_m, segment.dy_m)
+        chord = odometry_projection_m(segment.dx_m, segment.dy_m)
+        return cal.odometry_scale * (chord - cal.odometry_per_rotation_m * (n_r + n_l))
     raise ValueError(f"unknown distance estimator {estimator!r}; choose from {ESTIMATORS}")

@@ -376,6 +376,15 @@ def _chord_along(
     return fmean(chords)
 
 
+def _apart_from_length(values: list[float], lengths: list[float]) -> float:
+    """How far ``values`` vary apart from a straight line in the lengths (their residual's
+    standard deviation): a column the length and offset already explain cannot be fitted
+    beside them (rotations that grow exactly with the length, as on synthetic lines)."""
+    design = np.array([lengths, [1.0] * len(lengths)]).T
+    coef = np.linalg.lstsq(design, np.array(values), rcond=None)[0]
+    return float(np.std(np.array(values) - design @ coef))
+
+
 def fit_calibration(
     measured: list[tuple[float, Segment]],
     base: DistanceCalibration,
@@ -395,10 +404,17 @@ def fit_calibration(
     # encoders leading the ground by a time (tyre creep), both at the end point. The creep
     # term only where the end speeds differ enough to tell it from the lag.
     spread = pstdev(speeds)
-    columns = [lengths, [1.0] * len(lengths)] + ([speeds] if spread > 0.03 else [])
+    # And a distance per corrective rotation (gear backlash at each stop), where the
+    # lines' rotation counts differ enough to tell it from the offset.
+    rotations = [float(seg.n_right + seg.n_left) for _, seg in measured]
+    with_creep = spread > 0.03
+    with_rotations = _apart_from_length(rotations, lengths) > 0.5
+    columns = [lengths, [1.0] * len(lengths)]
+    columns += ([speeds] if with_creep else []) + ([rotations] if with_rotations else [])
     coef = np.linalg.lstsq(np.array(columns).T, np.array(odo), rcond=None)[0]
     slope, lag = float(coef[0]), float(coef[1])
-    creep = float(coef[2]) if len(coef) > 2 else 0.0
+    creep = float(coef[2]) if with_creep else 0.0
+    per_rotation = float(coef[2 + with_creep]) if with_rotations else 0.0
     corrected = [(length, _shift(seg, -lag - creep * seg.end_mps)) for length, seg in measured]
     lefts = [r for _, seg in corrected for r in seg.left_rotations]
     rights = [r for _, seg in corrected for r in seg.right_rotations]
@@ -420,6 +436,7 @@ def fit_calibration(
         tape_end_lag_m=default_lag_m + lag,
         creep_lag_s=base.creep_lag_s + creep,
         odometry_scale=1.0 / slope,
+        odometry_per_rotation_m=base.odometry_per_rotation_m + per_rotation,
         raw_scale=sum(r * L for r, L in zip(raws, lengths)) / sum(r * r for r in raws),
     )
 
