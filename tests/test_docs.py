@@ -80,11 +80,13 @@ def test_the_contract_page_states_the_geometry_the_code_has():
     page = (DOCS / "firmware.md").read_text()
     g = RobotGeometry()
     rows = re.findall(r"^\| `(\w+)` \|([^|]*)\|\s*([\d.]+)\s*\|", page, re.M)
-    numbers = {p.name for p in RobotGeometry.FIELDS if p.kind() != "floats"}
+    numbers = {p.name for p in RobotGeometry.FIELDS if p.kind() not in ("floats", "str")}
     assert {name for name, _, _ in rows} == numbers
     for p in RobotGeometry.FIELDS:  # the per-sensor layout: empty by default
         if p.kind() == "floats":
             assert f"| `{p.name}` | {p.unit} | () |" in page
+        if p.kind() == "str":  # a choice (the sensors' kind): its default, as a word
+            assert f"| `{p.name}` | {p.unit} | {p.default} |" in page
     for name, unit, default in rows:
         assert float(default) == pytest.approx(getattr(g, name)), name
         assert unit.strip() == next(p.unit for p in RobotGeometry.FIELDS if p.name == name)
