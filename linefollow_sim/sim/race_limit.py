@@ -10,7 +10,8 @@ the robot's figures can drive on it (:func:`limit_lap`):
 - lateral acceleration at most ``mu g f`` (the grip of the driven wheels, which carry the
   share ``f`` of the weight), so ``v <= sqrt(mu g f / |k|)`` in a curve of curvature k;
 - forward acceleration at most the motors' (stall force falling linearly to zero at
-  ``v_top``, a DC motor's line) and the grip; braking at most the grip.
+  ``v_top``, a DC motor's line, moving the chassis and spinning up the wheels' inertia)
+  and at most the grip; braking at most the grip.
 
 The report's race section gives each lap's ratio to it. A line follower is not a point
 mass (it turns by wheel speed differences and corrects), so a ratio of 1 is out of reach.
@@ -120,11 +121,14 @@ def robot_limits(robot: RobotParams) -> dict[str, float]:
     v_top = min(robot.motor.no_load_speeds_radps()) * r
     grip = robot.wheel.grip_mu * GRAVITY_MPS2 * robot.chassis.wheel_load_fraction
     motor_force = 2 * robot.motor.stall_torque_nm / r
+    # The motors also spin up the wheels (and gearboxes): 2 I / r^2 more mass to move.
+    mass = robot.chassis.mass_kg + 2 * robot.wheel.inertia_kgm2 / r**2
     return {
         "v_top_mps": v_top,
         "lateral_mps2": grip,
         "brake_mps2": grip,
-        "drive_mps2": min(grip, motor_force / robot.chassis.mass_kg),
+        "drive_mps2": min(grip, motor_force / mass),
+        "motor_mps2": motor_force / mass,  # at standstill; falls to 0 at v_top
     }
 
 
@@ -139,7 +143,8 @@ def limit_lap(pts: list[tuple[float, float]], robot: RobotParams) -> dict[str, A
     for _ in range(2):  # twice round: a closed lap has no start at rest
         for i in range(n):  # accelerating: the motors' force falls with speed
             j = i - 1
-            a = min(lim["drive_mps2"], lim["drive_mps2"] * (1 - v[j] / v_top) + 1e-9)
+            # The grip, or the motors' force at this speed, whichever is less.
+            a = min(lim["drive_mps2"], lim["motor_mps2"] * (1 - v[j] / v_top) + 1e-9)
             v[i] = min(v[i], math.sqrt(v[j] ** 2 + 2 * a * ds[j]))
         for i in range(n - 1, -1, -1):  # braking into what comes next
             j = (i + 1) % n
