@@ -329,7 +329,11 @@ class PidFollower:
         if self._kf is not None:
             self._kf.reset()
 
-    def command(self, offset_m: float, t_s: float, odo: Odometry) -> tuple:
+    def command(
+        self, offset_m: float, t_s: float, odo: Odometry, duty: float | None = None
+    ) -> tuple:
+        """(left, right) duties; ``duty`` the base instead of the parameters' (a race's
+        speed profile)."""
         p = self.p
         de = 0.0
         if self._last_e is not None and t_s > self._last_t:
@@ -343,6 +347,7 @@ class PidFollower:
             offset_m, _ = self._kf.step(offset_m, 0.0)
         self._last_e, self._last_t = offset_m, t_s
         u = p.kp_per_m * offset_m + p.kd_s_per_m * de + p.ki_per_m_s * self._integral
-        left, right = p.duty - u, p.duty + u
+        base = p.duty if duty is None else duty
+        left, right = base - u, base + u
         # A motor takes -1..1; a hard correction saturates (the contract refuses more).
         return max(-1.0, min(1.0, left)), max(-1.0, min(1.0, right))

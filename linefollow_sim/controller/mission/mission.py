@@ -314,5 +314,5 @@ class Mission:
             "navigator": nav.report(),
         }
         if self.p.algorithm == "race":  # how often it lost the line, and its pace after
-            out["race"] = {"recoveries": self.racing.recoveries, "pace": self.racing.pace}
+            out["race"] = self.racing.report()
         return out

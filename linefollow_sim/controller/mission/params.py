@@ -88,6 +88,97 @@ class MissionParams(Params):
             hi=1.0,
         ),
         Param(
+            "race_mode",
+            "profile",
+            "",
+            "race: learn the course on a first lap at race_learn_duty, then drive a speed "
+            "profile on it (profile); or follow at race_duty throughout (fixed)",
+            choices=("profile", "fixed"),
+        ),
+        _duty("race_learn_duty", 0.5, "race: the learning lap's duty (safe on 8 cm corners)"),
+        # The nominal figures the profile is planned with: the datasheets', not the robot's
+        # truth (robot/params.py's defaults come from the same sheets).
+        Param(
+            "race_top_mps",
+            1.206,
+            "m/s",
+            "race: speed at full duty (30:1 Micro Metal Gearmotor MP 6V: 720 rpm, 32 mm wheel)",
+            lo=0.05,
+            hi=20.0,
+        ),
+        Param(
+            "race_motor_mps2",
+            24.3,
+            "m/s^2",
+            "race: the motors' acceleration from standstill, falling to 0 at race_top_mps "
+            "(2 x 0.0324 N m stall / 16 mm over 120 g + the wheels' inertia)",
+            lo=0.1,
+            hi=1000.0,
+        ),
+        Param(
+            "race_grip_mps2",
+            6.67,
+            "m/s^2",
+            "race: what the tyres hold, mu g f (silicone on melamine mu 0.8, 85 % of the "
+            "weight on the wheels)",
+            lo=0.1,
+            hi=100.0,
+        ),
+        Param(
+            "race_corner_share",
+            0.8,
+            "",
+            "race: share of the grip the profile uses across a curve (the follower's "
+            "corrections need the rest)",
+            lo=0.05,
+            hi=1.0,
+        ),
+        Param(
+            "race_brake_share",
+            0.7,
+            "",
+            "race: share of the grip the profile uses to brake and accelerate",
+            lo=0.05,
+            hi=1.0,
+        ),
+        Param(
+            "race_lead_s",
+            0.08,
+            "s",
+            "race: the speed asked for is the profile's this long ahead (the motors' lag)",
+            lo=0.0,
+            hi=1.0,
+        ),
+        Param(
+            "race_speed_gain",
+            1.5,
+            "duty/(m/s)",
+            "race: duty added per m/s the robot is below the profile's speed",
+            lo=0.0,
+            hi=100.0,
+        ),
+        _length("race_spacing_m", 0.01, "race: the learnt course's sample spacing", 0.1),
+        Param(
+            "race_course_max_m",
+            20.0,
+            "m",
+            "race: the longest lap the firmware records (longer: the fixed-duty follower)",
+            lo=0.5,
+            hi=200.0,
+        ),
+        _length(
+            "race_align_m",
+            0.1,
+            "race: a marker or a curve moves the position along the course at most this far",
+            1.0,
+        ),
+        _length(
+            "race_close_m",
+            0.15,
+            "race: the learning lap closes when the dead-reckoned pose passes this near the start",
+            1.0,
+        ),
+        Param(
             "records",
             True,
             "",
@@ -263,6 +354,19 @@ class MissionParams(Params):
     race_back_m: float
     race_max_recoveries: int
     race_slow_down: float
+    race_mode: str
+    race_learn_duty: float
+    race_top_mps: float
+    race_motor_mps2: float
+    race_grip_mps2: float
+    race_corner_share: float
+    race_brake_share: float
+    race_lead_s: float
+    race_speed_gain: float
+    race_spacing_m: float
+    race_course_max_m: float
+    race_align_m: float
+    race_close_m: float
     stop_at_point: int
     mapping: MappingParams
     follower: str

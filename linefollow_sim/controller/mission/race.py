@@ -1,17 +1,41 @@
 """Race mode: follow a closed circuit as fast as the line allows, lap after lap.
 
-No junctions, no map: after the calibration sweep the robot follows the line with its
-follower at ``race_duty`` until the race official (the simulator's judge, or a person at
-the finish line) stops it. Across a short loss of the line (a sharp curve the array
-overshoots, a gap) it keeps its last command for ``race_lost_m``; longer, it backs up
-straight (the way it came, so it rejoins the line heading the right way) for at most
-``race_back_m``, and from then on cruises at ``race_slow_down`` of its pace: a corner
-taken too fast once is taken slower the next time. No line within the back-up: lost.
+No junctions, no map. After the calibration sweep, by default (``race_mode`` profile) the
+robot learns the course as robotrace robots do: a first lap at ``race_learn_duty``
+records the encoder heading against distance and the side markers it passes
+(:mod:`.race_profile`), until its dead-reckoned pose comes back over the start heading
+the same way. From then on it drives a speed profile planned on that lap with the
+robot's nominal figures (top speed, the motors' acceleration, the tyres' grip): full
+speed on the straights, braking before each curve to a speed whose lateral acceleration
+the tyres hold, its position along the course corrected at each side marker and each
+distinctive curve. A lap longer than ``race_course_max_m`` (no closed lap recorded), or
+``race_mode`` fixed, or a follower other than the PID: the fixed-duty follower at
+``race_duty`` throughout (the firmware's report says which and why).
+
+Across a short loss of the line it keeps its last command for ``race_lost_m``; longer, it
+backs up straight (the way it came, so it rejoins the line heading the right way) for at
+most ``race_back_m``, and from then on goes slower there: on a profile, the stretch where
+it lost the line is planned at ``race_slow_down`` of its speed; without one, the cruise
+is. No line within the back-up: lost.
 """
 
 from linefollow_sim.controller.contract import Command
 from linefollow_sim.controller.mission.phase import Phase
+from linefollow_sim.controller.mission.race_profile import (
+    CoursePosition,
+    CourseRecorder,
+    curvature,
+    side_marker,
+    speed_profile,
+)
 from linefollow_sim.controller.navigation import Navigator
+
+LEARN, PROFILE, FIXED = "learn", "profile", "fixed"
+FF = 0.0
+DD = 0.0
+CURVATURE_WINDOW = 2  # samples either side: curvature over 4 cm at 1 cm spacing
+MATCH_WINDOW_M = 0.3  # the recent course matched against the recorded lap
+SLOW_BEFORE_M, SLOW_AFTER_M = 0.3, 0.1  # a loss slows this stretch around where it was
 
 
 class RaceNavigator(Navigator):
@@ -32,36 +56,182 @@ class RacePhase(Phase):
         self.lost_at: float | None = None  # distance where the array last lost the line
         self.back_from: float | None = None  # distance where it began to back up
         self.last = Command(0.0, 0.0)
-        self.pace = 1.0  # share of the follower's command: lowered after each loss
+        self.pace = 1.0  # share of the fixed follower's command: lowered after each loss
         self.recoveries = 0
+        self.mode = ""  # learn, profile or fixed; set on the first tick
+        self.why = ""  # why it races at a fixed duty
+        self.course: CourseRecorder | None = None
+        self.where: CoursePosition | None = None
+        self.speeds: list = []
+        self.kappa: list = []
+        self.caps: list = []
+        self.laps = 0  # profiled laps begun
+        self._marker = 0  # the side marker under the array last tick
+        self._v = (0.0, 0.0, 0.0)  # (t, s, m/s): speed along the line
 
     def reset(self) -> None:
         self.lost_at = None
         self.back_from = None
 
-    def step(self, m, t: float, s: float, mask: int, offset) -> Command:  # noqa: ANN001
+    def _begin(self, m) -> None:  # noqa: ANN001 - the mission
         p = m.p
+        if p.race_mode == FIXED:
+            self._fixed("race_mode is fixed")
+        elif p.follower != "pid":
+            self._fixed("the speed profile steers with the PID follower, not " + p.follower)
+        else:
+            self.mode = LEARN
+            n = int(p.race_course_max_m / p.race_spacing_m) + 1
+            self.course = CourseRecorder(p.race_spacing_m, n, 0.5, p.race_close_m)
+            self.course.begin(m.odo)
+
+    def _fixed(self, why: str) -> None:
+        self.mode = FIXED
+        self.why = why
+
+    def step(self, m, t: float, s: float, mask: int, offset) -> Command:  # noqa: ANN001
+        if not self.mode:
+            self._begin(m)
+        self._speed(t, s)
+        marker = side_marker(mask, m.g.sensor_count)
+        edge = marker if marker != self._marker else 0
+        self._marker = marker
+        if self.mode == LEARN:
+            self._learn(m, s, edge)
+        elif self.mode == PROFILE:
+            where = self.where
+            where.tick(s, m.odo.rotation_rad)
+            if edge:
+                where.marker(s, edge)
         if offset is None:
-            if self.back_from is not None:  # backing up (s falls as the wheels reverse)
-                if self.back_from - s > p.race_back_m:
-                    return m.fail(
-                        "lost the line and backed up "
-                        + str(round(p.race_back_m * 100))
-                        + " cm without finding it"
-                    )
-                return Command(-self.BACK_DUTY, -self.BACK_DUTY)
-            if self.lost_at is None:
-                self.lost_at = s
-            if s - self.lost_at > p.race_lost_m:
-                if self.recoveries >= p.race_max_recoveries:
-                    return m.fail("lost the line " + str(self.recoveries + 1) + " times")
-                self.back_from = s
-                self.pace *= p.race_slow_down
-                self.recoveries += 1
-                return Command(-self.BACK_DUTY, -self.BACK_DUTY)
-            return self.last
+            return self._lost(m, s)
         self.lost_at = None
         self.back_from = None
-        left, right = m.follower.command(offset, t, m.odo)
-        self.last = Command(left * self.pace, right * self.pace)
+        if self.mode == PROFILE:
+            self.last = self._profiled(m, t, s, offset)
+            return self.last
+        duty = m.p.race_learn_duty if self.mode == LEARN else m.p.race_duty
+        left, right = _follow(m, offset, t, duty)
+        pace = 1.0 if self.mode == LEARN else self.pace
+        self.last = Command(left * pace, right * pace)
         return self.last
+
+    def _speed(self, t: float, s: float) -> None:
+        """The speed along the line over the last 20 ms or more (m/s)."""
+        t0, s0, v = self._v
+        if t - t0 >= 0.02:
+            self._v = (t, s, (s - s0) / (t - t0))
+
+    def _learn(self, m, s: float, edge: int) -> None:  # noqa: ANN001
+        course = self.course
+        if course.add(m.odo, edge):
+            p = m.p
+            self.kappa = curvature(
+                course.heading, course.turn_rad, p.race_spacing_m, CURVATURE_WINDOW
+            )
+            # A wheel at most at top speed: the robot's centre no faster than
+            # top / (1 + B |k| / 2) in a curve.
+            half_b = 0.5 * m.g.wheel_base_m
+            self.caps = [p.race_top_mps / (1.0 + DD * half_b * abs(k)) for k in self.kappa]
+            self._plan(p)
+            window = int(MATCH_WINDOW_M / p.race_spacing_m)
+            self.where = CoursePosition(course, p.race_align_m, window)
+            # The lap closed a little before this tick: the position starts from there.
+            self.where.start(course.start_s() + course.lap_m)
+            self.mode = PROFILE
+            self.laps = 1
+        elif course.overflow:
+            self._fixed(
+                "no closed lap within race_course_max_m ("
+                + str(m.p.race_course_max_m)
+                + " m): the course was not learnt"
+            )
+            self.course = None  # its memory back
+
+    def _plan(self, p) -> None:  # noqa: ANN001 - MissionParams
+        self.speeds = speed_profile(
+            self.kappa,
+            p.race_spacing_m,
+            p.race_top_mps,
+            p.race_grip_mps2 * p.race_corner_share,
+            p.race_motor_mps2,
+            p.race_grip_mps2 * p.race_brake_share,
+            p.race_grip_mps2 * p.race_brake_share,
+            self.caps,
+        )
+
+    def _profiled(self, m, t: float, s: float, offset: float) -> Command:  # noqa: ANN001
+        """The PID at the base duty the speed profile asks for here."""
+        p = m.p
+        where = self.where
+        v = self._v[2]
+        sp = p.race_spacing_m
+        n = len(self.speeds)
+        i = int(where.at(s + max(v, 0.0) * p.race_lead_s) / sp) % n
+        target = self.speeds[i]
+        duty = target / p.race_top_mps + p.race_speed_gain * (target - v)
+        # The PID's steering alone (base 0), and the curve ahead's wheel speed difference
+        # fed forward: the outer wheel keeps the duty it needs to steer, the base gives way.
+        u = m.follower.command(offset, t, m.odo, 0.0)[1]
+        j = int(where.at(s) / sp) % n
+        u += FF * 0.5 * self.kappa[j] * m.g.wheel_base_m * max(v, 0.0) / p.race_top_mps
+        u = max(-1.0, min(1.0, u))
+        duty = max(-1.0, min(1.0 - abs(u), duty))
+        return Command(duty - u, duty + u)
+
+    def _lost(self, m, s: float) -> Command:  # noqa: ANN001
+        p = m.p
+        if self.back_from is not None:  # backing up (s falls as the wheels reverse)
+            if self.back_from - s > p.race_back_m:
+                return m.fail(
+                    "lost the line and backed up "
+                    + str(round(p.race_back_m * 100))
+                    + " cm without finding it"
+                )
+            return Command(-self.BACK_DUTY, -self.BACK_DUTY)
+        if self.lost_at is None:
+            self.lost_at = s
+        if s - self.lost_at > p.race_lost_m:
+            if self.recoveries >= p.race_max_recoveries:
+                return m.fail("lost the line " + str(self.recoveries + 1) + " times")
+            self.back_from = s
+            self.recoveries += 1
+            if self.mode == PROFILE:
+                self._slow_here(p, self.where.at(self.lost_at))
+            else:
+                self.pace *= p.race_slow_down
+            return Command(-self.BACK_DUTY, -self.BACK_DUTY)
+        return self.last
+
+    def _slow_here(self, p, at_m: float) -> None:  # noqa: ANN001
+        """Plan the stretch before and after ``at_m`` (m along the lap) slower."""
+        sp = p.race_spacing_m
+        n = len(self.caps)
+        i0 = int((at_m - SLOW_BEFORE_M) / sp)
+        for k in range(i0, int((at_m + SLOW_AFTER_M) / sp) + 1):
+            j = k % n
+            self.caps[j] = min(self.caps[j], self.speeds[j]) * p.race_slow_down
+        self._plan(p)
+
+    def report(self) -> dict:
+        """What the race firmware did: its mode, why, the course it learnt."""
+        out = {"recoveries": self.recoveries, "pace": self.pace, "mode": self.mode}
+        if self.why:
+            out["why"] = self.why
+        where = self.where
+        if where is not None:
+            out["lap_m"] = round(where.lap_m, 4)
+            out["turn_rad"] = round(where.turn_rad, 4)
+            out["markers"] = len(where.markers)
+            out["corrections"] = where.corrections
+            out["top_profile_mps"] = round(max(self.speeds), 4)
+            out["min_profile_mps"] = round(min(self.speeds), 4)
+        return out
+
+
+def _follow(m, offset: float, t: float, duty: float) -> tuple:  # noqa: ANN001
+    """The mission's follower at base ``duty`` (the PID takes it; others keep theirs)."""
+    f = m.follower
+    if m.p.follower == "pid":
+        return f.command(offset, t, m.odo, duty)
+    return f.command(offset, t, m.odo)
