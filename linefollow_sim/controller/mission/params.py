@@ -143,19 +143,23 @@ class MissionParams(Params):
         ),
         Param(
             "race_lead_s",
-            0.08,
+            0.06,
             "s",
             "race: the speed asked for is the profile's this long ahead (the motors' lag)",
             lo=0.0,
             hi=1.0,
         ),
+        # The slew limit of a start from standstill (max_duty_rate_per_s) holds a wheel
+        # back for 75 ms out of every curve: at speed, its motor's back EMF leaves it far
+        # less force to spin the tyre with.
         Param(
-            "race_speed_gain",
-            1.5,
-            "duty/(m/s)",
-            "race: duty added per m/s the robot is below the profile's speed",
+            "race_duty_rate_per_s",
+            20.0,
+            "1/s",
+            "race, on the profile: how fast a wheel's duty may grow",
             lo=0.0,
-            hi=100.0,
+            hi=1e6,
+            lo_open=True,
         ),
         _length("race_spacing_m", 0.01, "race: the learnt course's sample spacing", 0.1),
         Param(
@@ -170,12 +174,6 @@ class MissionParams(Params):
             "race_align_m",
             0.1,
             "race: a marker or a curve moves the position along the course at most this far",
-            1.0,
-        ),
-        _length(
-            "race_close_m",
-            0.15,
-            "race: the learning lap closes when the dead-reckoned pose passes this near the start",
             1.0,
         ),
         Param(
@@ -362,11 +360,10 @@ class MissionParams(Params):
     race_corner_share: float
     race_brake_share: float
     race_lead_s: float
-    race_speed_gain: float
+    race_duty_rate_per_s: float
     race_spacing_m: float
     race_course_max_m: float
     race_align_m: float
-    race_close_m: float
     stop_at_point: int
     mapping: MappingParams
     follower: str

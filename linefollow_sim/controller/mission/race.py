@@ -31,8 +31,9 @@ from linefollow_sim.controller.mission.race_profile import (
 from linefollow_sim.controller.navigation import Navigator
 
 LEARN, PROFILE, FIXED = "learn", "profile", "fixed"
-FF = 0.0
-DD = 0.0
+# At full duty the outer wheel cannot speed up to steer: the base gives way by this share
+# of the steering (all of it steers hard and slows the robot; none, half the steering).
+STEER_RESERVE = 0.5
 CURVATURE_WINDOW = 2  # samples either side: curvature over 4 cm at 1 cm spacing
 MATCH_WINDOW_M = 0.3  # the recent course matched against the recorded lap
 SLOW_BEFORE_M, SLOW_AFTER_M = 0.3, 0.1  # a loss slows this stretch around where it was
@@ -82,8 +83,9 @@ class RacePhase(Phase):
         else:
             self.mode = LEARN
             n = int(p.race_course_max_m / p.race_spacing_m) + 1
-            self.course = CourseRecorder(p.race_spacing_m, n, 0.5, p.race_close_m)
+            self.course = CourseRecorder(p.race_spacing_m, n, 0.5)
             self.course.begin(m.odo)
+            m.slew.rate = p.race_duty_rate_per_s
 
     def _fixed(self, why: str) -> None:
         self.mode = FIXED
@@ -129,10 +131,7 @@ class RacePhase(Phase):
             self.kappa = curvature(
                 course.heading, course.turn_rad, p.race_spacing_m, CURVATURE_WINDOW
             )
-            # A wheel at most at top speed: the robot's centre no faster than
-            # top / (1 + B |k| / 2) in a curve.
-            half_b = 0.5 * m.g.wheel_base_m
-            self.caps = [p.race_top_mps / (1.0 + DD * half_b * abs(k)) for k in self.kappa]
+            self.caps = [p.race_top_mps] * len(self.kappa)
             self._plan(p)
             window = int(MATCH_WINDOW_M / p.race_spacing_m)
             self.where = CoursePosition(course, p.race_align_m, window)
@@ -169,15 +168,14 @@ class RacePhase(Phase):
         n = len(self.speeds)
         i = int(where.at(s + max(v, 0.0) * p.race_lead_s) / sp) % n
         target = self.speeds[i]
-        duty = target / p.race_top_mps + p.race_speed_gain * (target - v)
-        # The PID's steering alone (base 0), and the curve ahead's wheel speed difference
-        # fed forward: the outer wheel keeps the duty it needs to steer, the base gives way.
+        # Open loop: the duty that runs at that speed (the speed measured lags the
+        # braking by tens of milliseconds; closing the loop on it brakes late, then over).
+        duty = target / p.race_top_mps
+        # The PID's steering alone (base 0): the outer wheel keeps some room to steer.
         u = m.follower.command(offset, t, m.odo, 0.0)[1]
-        j = int(where.at(s) / sp) % n
-        u += FF * 0.5 * self.kappa[j] * m.g.wheel_base_m * max(v, 0.0) / p.race_top_mps
         u = max(-1.0, min(1.0, u))
-        duty = max(-1.0, min(1.0 - abs(u), duty))
-        return Command(duty - u, duty + u)
+        duty = max(-1.0, min(1.0 - STEER_RESERVE * abs(u), duty))
+        return Command(max(-1.0, min(1.0, duty - u)), max(-1.0, min(1.0, duty + u)))
 
     def _lost(self, m, s: float) -> Command:  # noqa: ANN001
         p = m.p
@@ -191,14 +189,14 @@ class RacePhase(Phase):
             return Command(-self.BACK_DUTY, -self.BACK_DUTY)
         if self.lost_at is None:
             self.lost_at = s
+            if self.mode == PROFILE:  # too fast here: slower there from the next lap on
+                self._slow_here(p, self.where.at(s))
         if s - self.lost_at > p.race_lost_m:
             if self.recoveries >= p.race_max_recoveries:
                 return m.fail("lost the line " + str(self.recoveries + 1) + " times")
             self.back_from = s
             self.recoveries += 1
-            if self.mode == PROFILE:
-                self._slow_here(p, self.where.at(self.lost_at))
-            else:
+            if self.mode != PROFILE:
                 self.pace *= p.race_slow_down
             return Command(-self.BACK_DUTY, -self.BACK_DUTY)
         return self.last

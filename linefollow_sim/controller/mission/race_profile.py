@@ -4,8 +4,8 @@ All from the robot's own side (encoders, the IR array, nominal figures):
 
 - :class:`CourseRecorder`: the encoder heading every ``spacing_m`` of encoder distance
   from the lap's start (a bounded list: at most ``max_samples``), and the side markers
-  seen, until the dead-reckoned pose comes back over the start, heading the same way:
-  the lap is closed, its length known.
+  seen, until the course starts over (the heading's shape from the start to past its
+  first big turn comes round again): the lap is closed, its length known.
 - :func:`curvature`, :func:`speed_profile`: the course's curvature (signed, 1/m) from
   the recorded heading, and the fastest speed the robot's nominal figures allow at each
   sample: in a curve under ``sqrt(a_lat / |k|)``, reached by accelerating at most what
@@ -28,70 +28,94 @@ def wrap_pi(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
+SIGNATURE_TURN_RAD = 1.0  # the lap's signature: from its start to past its first big turn
+SIGNATURE_PAST_M = 0.1
+SIGNATURE_SD_RAD = 0.05  # a heading mismatch per sample this small: the same place
+TWO_PI = 2 * math.pi
+MAX_TURN_DRIFT_RAD = 0.8  # the encoders' heading may drift this much over a lap
+
+
 class CourseRecorder:
     """Heading against distance over one lap, at a fixed spacing, bounded.
 
-    ``add`` once a tick with the odometry; ``closed`` once the lap is round, ``overflow``
-    when it ran past ``max_samples`` without closing (no profile: the caller falls back to
-    the fixed-duty follower).
+    ``add`` once a tick with the odometry. The lap closes where the course starts over:
+    where the heading's changes over the last stretch match those from the start to just
+    past its first big turn (the lap's signature), best; dead reckoning drifts too much
+    on a lap to say it (a few degrees of heading per metre). ``closed`` then, with the lap
+    known (``lap_m``, ``turn_rad``); ``overflow`` when it ran past ``max_samples``
+    without closing (no profile: the caller falls back to the fixed-duty follower).
     """
 
-    def __init__(self, spacing_m: float, max_samples: int, min_lap_m: float, reach_m: float):
+    def __init__(self, spacing_m: float, max_samples: int, min_lap_m: float) -> None:
         self.spacing_m = spacing_m
         self.max_samples = max_samples
-        self.min_lap_m = min_lap_m
-        self.reach_m = reach_m  # how far beside the start the pose may come back
+        self.min_lap = int(min_lap_m / spacing_m)
         self.heading = []  # rotation (rad) at sample i, i * spacing_m from the start
         self.markers = []  # (s_m, side) of each side marker seen
         self.lap_m = 0.0
         self.turn_rad = 0.0  # the lap's net turn: 2 pi round a loop, 0 on a figure-eight
         self.closed = False
         self.overflow = False
-        self._start = None  # (s, x, y, heading) where the lap began
-        self._along = 0.0
+        self._s0 = 0.0  # encoder distance where the lap began
+        self._sig = 0  # samples in the signature (0: its turn not yet seen)
+        self._best = (-1.0, 0)  # (mismatch, lap in samples) of the best match so far
 
     def begin(self, odo) -> None:  # noqa: ANN001 - the mission's Odometry
-        self._start = (odo.distance_m, odo.x_m, odo.y_m, odo.heading_rad)
+        self._s0 = odo.distance_m
         self.heading = [odo.rotation_rad]
-        self._along = -1.0
 
     def start_s(self) -> float:
         """Encoder distance (m) where the lap began."""
-        return self._start[0] if self._start is not None else 0.0
+        return self._s0
 
     def add(self, odo, marker: int) -> bool:  # noqa: ANN001
         """Record this tick; True the tick the lap closes."""
-        if self.closed or self.overflow or self._start is None:
+        if self.closed or self.overflow or not self.heading:
             return False
-        s0, x0, y0, h0 = self._start
-        s = odo.distance_m - s0
-        while len(self.heading) * self.spacing_m <= s:
-            if len(self.heading) >= self.max_samples:
-                self.overflow = True
-                return False
-            self.heading.append(odo.rotation_rad)
+        h = self.heading
+        s = odo.distance_m - self._s0
         if marker and len(self.markers) < self.max_samples:
             self.markers.append((s, marker))
-        # Back over the start line (across the start heading) going the same way.
-        c, sn = math.cos(h0), math.sin(h0)
-        dx, dy = odo.x_m - x0, odo.y_m - y0
-        along = dx * c + dy * sn
-        across = -dx * sn + dy * c
-        before, self._along = self._along, along
-        if (
-            s > self.min_lap_m
-            and before < 0.0 <= along
-            and abs(across) < self.reach_m
-            and abs(wrap_pi(odo.heading_rad - h0)) < 0.8
-        ):
-            self.lap_m = s - along  # where it crossed, not a tick past
-            self.turn_rad = odo.rotation_rad - self.heading[0]
-            n = max(8, int(self.lap_m / self.spacing_m + 0.5))
-            del self.heading[n:]
-            self.markers = [mk for mk in self.markers if mk[0] < self.lap_m]
-            self.closed = True
-            return True
+        while len(h) * self.spacing_m <= s:
+            if len(h) >= self.max_samples:
+                self.overflow = True
+                return False
+            h.append(odo.rotation_rad)
+            if not self._sig:
+                if abs(h[-1] - h[0]) > SIGNATURE_TURN_RAD:
+                    self._sig = len(h) + int(SIGNATURE_PAST_M / self.spacing_m)
+            elif len(h) > self._sig + self.min_lap and self._match():
+                return True
         return False
+
+    def _match(self) -> bool:
+        """Compare the newest ``_sig`` samples with the signature; close the lap once
+        past the best match."""
+        h, w = self.heading, self._sig
+        start = len(h) - 1 - w
+        total = err = 0.0
+        for q in range(w + 1):
+            d = h[start + q] - h[q]
+            total += d
+            err += d * d
+        err -= total * total / (w + 1)  # a constant offset is no mismatch (a swing at q 0)
+        best, at = self._best
+        # Round a closed lap the robot has turned whole turns (0 on a figure-eight): the
+        # same shape after a quarter turn is another corner like the first.
+        turned = h[start] - h[0]
+        whole = abs(turned - TWO_PI * round(turned / TWO_PI)) < MAX_TURN_DRIFT_RAD
+        if whole and err < w * SIGNATURE_SD_RAD * SIGNATURE_SD_RAD and (best < 0.0 or err < best):
+            self._best = (err, start)
+            return False
+        if best < 0.0 or start - at < 3:
+            return False
+        # Past the best match: the lap is that many samples.
+        self.lap_m = at * self.spacing_m
+        self.turn_rad = h[at] - h[0]
+        del h[at:]
+        self.markers = [mk for mk in self.markers if mk[0] < self.lap_m]
+        self.closed = True
+        return True
 
 
 def curvature(heading: list, turn_rad: float, spacing_m: float, window: int) -> list:
@@ -231,15 +255,15 @@ class CoursePosition:
         h, turn, sp = self.heading, self.turn_rad, self.spacing_m
         end = int(here / sp + 0.5)  # the recorded sample nearest to here
         base = self._count - 1 - w
-        r0 = self._recent[base % (w + 1)]
         best_err, best_k, err0 = -1.0, 0, 0.0
         for k in range(-self.reach, self.reach + 1):
-            err = 0.0
+            total = err = 0.0
             j0 = end + k - w
-            g0 = unwrapped(h, turn, j0)
-            for q in range(1, w + 1):
-                d = self._recent[(base + q) % (w + 1)] - r0 - (unwrapped(h, turn, j0 + q) - g0)
+            for q in range(w + 1):
+                d = self._recent[(base + q) % (w + 1)] - unwrapped(h, turn, j0 + q)
+                total += d
                 err += d * d
+            err -= total * total / (w + 1)  # the heading's drift since: no mismatch
             if k == 0:
                 err0 = err
             if best_err < 0.0 or err < best_err:
