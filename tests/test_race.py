@@ -23,12 +23,15 @@ def test_the_circuit_is_lapped_with_lap_times_in_the_report(tmp_path, capsys):
     race = report["race"]
     assert report["status"] == "ok" and race["finished"]
     assert race["laps"] == race["laps_done"] == 3 == len(race["lap_times_s"])
-    mean = sum(race["lap_times_s"]) / 3
-    assert all(abs(t - mean) < 0.02 * mean for t in race["lap_times_s"])  # steady laps
-    assert race["best_lap_s"] == min(race["lap_times_s"])
+    first, second, third = race["lap_times_s"]
+    # The first lap learns the course at a safe duty, the second runs most of it on the
+    # profile (its start is learnt again past the first curve), the third all of it.
+    assert first > 1.4 * third and first > second > third
+    assert race["best_lap_s"] == third
     assert race["off_track_s"] == 0.0  # the tuned follower never leaves the line
     lap_m = 3.84  # scripts/make_circuit.py
-    assert 0.5 < lap_m / mean < 1.5  # m/s: a real 3pi+ pace
+    assert 0.5 < lap_m / third < 1.5  # m/s: a real 3pi+ pace
+    assert report["firmware"]["race"]["mode"] == "profile"
     assert "race: 3 of 3 laps" in capsys.readouterr().out
 
 
@@ -154,8 +157,9 @@ def test_a_race_report_gives_each_laps_ratio_to_the_limit(tmp_path):
 
 
 def test_a_race_that_loses_the_line_backs_up_rejoins_it_and_slows_down(tmp_path):
-    """8 cm corners at the default race duty: the array overshoots; the firmware backs up
-    to the line, goes on more slowly, and finishes its laps (it used to stop lost)."""
+    """8 cm corners at the fixed follower's default race duty: the array overshoots; the
+    firmware backs up to the line, goes on more slowly, and finishes its laps (it used to
+    stop lost)."""
     r, w, h = 8.0, 100.0, 60.0
     pts = [(x, 0.0) for x in np.arange(r, w - r, 2.0)]
     for (cx, cy), a0, run in (
@@ -174,7 +178,10 @@ def test_a_race_that_loses_the_line_backs_up_rejoins_it_and_slows_down(tmp_path)
     track = tmp_path / "tight" / "tight.toml"
     assert main(["import", str(src), "--units", "cm", "--closed", "--out", str(track)]) == 0
     out = tmp_path / "o"
-    code = main(["run", str(track), "--algorithm", "race", "--no-png", "--out", str(out)])
+    fixed = tmp_path / "fixed.toml"
+    fixed.write_text('race_mode = "fixed"\n')
+    args = ["run", str(track), "--algorithm", "race", "--controller", str(fixed)]
+    code = main(args + ["--no-png", "--out", str(out)])
     report = json.loads((out / "report.json").read_text())
     assert code == 0 and report["race"]["laps_done"] == 3
     assert report["firmware"]["race"]["recoveries"] >= 1

@@ -140,6 +140,7 @@ class RacePhase(Phase):
             self.mode = PROFILE
             self.laps = 1
         elif course.overflow:
+            m.slew.rate = m.p.max_duty_rate_per_s  # the fixed follower's, as it always was
             self._fixed(
                 "no closed lap within race_course_max_m ("
                 + str(m.p.race_course_max_m)
