@@ -189,9 +189,7 @@ def test_a_lost_line_on_a_profiled_lap_slows_the_profile_there(tmp_path):
     """Told its tyres hold three times what they do, the firmware plans 8 cm corners at
     top speed, loses the line in them, backs up, and plans those stretches slower."""
     track = MAZES / "circuits" / "tight.toml"
-    report = run_race(
-        tmp_path, track, "greedy", "race_grip_mps2 = 20.0\nrace_corner_share = 1.0\n"
-    )
+    report = run_race(tmp_path, track, "greedy", "race_grip_mps2 = 20.0\nrace_corner_share = 1.0\n")
     fw = report["firmware"]["race"]
     assert report["status"] == "ok" and report["race"]["laps_done"] == 3
     assert fw["mode"] == "profile" and fw["recoveries"] >= 1

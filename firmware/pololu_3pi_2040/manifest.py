@@ -49,6 +49,7 @@ package(
         "controller/mission/params.py",
         "controller/mission/phase.py",
         "controller/mission/race.py",
+        "controller/mission/race_profile.py",
         "controller/mission/turning.py",
         "controller/navigation.py",
         "controller/odometry.py",

@@ -98,10 +98,10 @@ class RacePhase(Phase):
         marker = side_marker(mask, m.g.sensor_count)
         edge = marker if marker != self._marker else 0
         self._marker = marker
+        where = self.where  # None until the lap is learnt
         if self.mode == LEARN:
             self._learn(m, s, edge)
-        elif self.mode == PROFILE:
-            where = self.where
+        elif where is not None:
             where.tick(s, m.odo.rotation_rad)
             if edge:
                 where.marker(s, edge)
@@ -109,8 +109,8 @@ class RacePhase(Phase):
             return self._lost(m, s)
         self.lost_at = None
         self.back_from = None
-        if self.mode == PROFILE:
-            self.last = self._profiled(m, t, s, offset)
+        if where is not None:
+            self.last = self._profiled(m, t, s, offset, where)
             return self.last
         duty = m.p.race_learn_duty if self.mode == LEARN else m.p.race_duty
         left, right = _follow(m, offset, t, duty)
@@ -126,6 +126,8 @@ class RacePhase(Phase):
 
     def _learn(self, m, s: float, edge: int) -> None:  # noqa: ANN001
         course = self.course
+        if course is None:
+            return
         if course.add(m.odo, edge):
             p = m.p
             self.kappa = curvature(
@@ -134,9 +136,10 @@ class RacePhase(Phase):
             self.caps = [p.race_top_mps] * len(self.kappa)
             self._plan(p)
             window = int(MATCH_WINDOW_M / p.race_spacing_m)
-            self.where = CoursePosition(course, p.race_align_m, window)
-            # The lap closed a little before this tick: the position starts from there.
-            self.where.start(course.start_s() + course.lap_m)
+            where = CoursePosition(course, p.race_align_m, window)
+            # The lap closed some way back: the position starts from there.
+            where.start(course.start_s() + course.lap_m)
+            self.where = where
             self.mode = PROFILE
             self.laps = 1
         elif course.overflow:
@@ -160,10 +163,9 @@ class RacePhase(Phase):
             self.caps,
         )
 
-    def _profiled(self, m, t: float, s: float, offset: float) -> Command:  # noqa: ANN001
+    def _profiled(self, m, t: float, s: float, offset: float, where: CoursePosition) -> Command:  # noqa: ANN001
         """The PID at the base duty the speed profile asks for here."""
         p = m.p
-        where = self.where
         v = self._v[2]
         sp = p.race_spacing_m
         n = len(self.speeds)
@@ -190,8 +192,9 @@ class RacePhase(Phase):
             return Command(-self.BACK_DUTY, -self.BACK_DUTY)
         if self.lost_at is None:
             self.lost_at = s
-            if self.mode == PROFILE:  # too fast here: slower there from the next lap on
-                self._slow_here(p, self.where.at(s))
+            where = self.where
+            if where is not None:  # too fast here: slower there from the next lap on
+                self._slow_here(p, where.at(s))
         if s - self.lost_at > p.race_lost_m:
             if self.recoveries >= p.race_max_recoveries:
                 return m.fail("lost the line " + str(self.recoveries + 1) + " times")

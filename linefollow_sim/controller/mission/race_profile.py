@@ -50,8 +50,8 @@ class CourseRecorder:
         self.spacing_m = spacing_m
         self.max_samples = max_samples
         self.min_lap = int(min_lap_m / spacing_m)
-        self.heading = []  # rotation (rad) at sample i, i * spacing_m from the start
-        self.markers = []  # (s_m, side) of each side marker seen
+        self.heading: list = []  # rotation (rad) at sample i, i * spacing_m from the start
+        self.markers: list = []  # (s_m, side) of each side marker seen
         self.lap_m = 0.0
         self.turn_rad = 0.0  # the lap's net turn: 2 pi round a loop, 0 on a figure-eight
         self.closed = False
