@@ -5,6 +5,7 @@ from __future__ import annotations
 import ast
 import json
 import math
+import shutil
 from pathlib import Path
 
 import pytest
@@ -25,6 +26,7 @@ from tests.conftest import MAZES
 
 SPACING = 0.01
 TOP, A_LAT, A_MOTOR, A_GRIP, A_BRAKE = 1.2, 5.0, 24.0, 4.0, 4.0
+F32 = 1e-5  # the profile is kept in single precision (4 bytes a sample on the robot)
 
 
 def course_heading(s: float) -> float:
@@ -91,11 +93,11 @@ def test_the_speed_profile_brakes_before_each_curve_within_the_limits():
     for i in range(n):
         k = abs(kappa[i])
         if k:
-            assert v[i] <= math.sqrt(A_LAT / k) + 1e-9  # the tyres hold the curve
+            assert v[i] <= math.sqrt(A_LAT / k) + F32  # the tyres hold the curve
         nxt = v[(i + 1) % n]
-        assert v[i] ** 2 - nxt**2 <= 2 * A_BRAKE * SPACING + 1e-9  # braking within limits
+        assert v[i] ** 2 - nxt**2 <= 2 * A_BRAKE * SPACING + F32  # braking within limits
         a = min(A_GRIP, A_MOTOR * (1 - v[i] / TOP))
-        assert nxt**2 - v[i] ** 2 <= 2 * a * SPACING + 1e-9  # so is accelerating
+        assert nxt**2 - v[i] ** 2 <= 2 * a * SPACING + F32  # so is accelerating
     assert max(v) == pytest.approx(TOP)  # full speed on the straights
     # The braking for the 8 cm curve starts where it must, not sooner: (top^2 - vc^2) /
     # 2 a before it.
@@ -153,14 +155,16 @@ def test_side_markers_are_outer_sensors_dark_apart_from_the_line():
 
 def test_the_race_modules_learn_from_the_firmware_side_only():
     """The course, the profile and the position come from odometry and the array's mask:
-    the race modules import math and the controller package, nothing of the simulator."""
+    the race modules import math, array and the controller package, nothing of the
+    simulator."""
     for module in (race_module, profile_module):
         tree = ast.parse(Path(module.__file__).read_text())
         for node in ast.walk(tree):
             if isinstance(node, ast.Import):
                 assert [a.name for a in node.names] == ["math"]
             elif isinstance(node, ast.ImportFrom):
-                assert (node.module or "").startswith("linefollow_sim.controller")
+                name = node.module or ""
+                assert name == "array" or name.startswith("linefollow_sim.controller")
 
 
 def run_race(tmp_path: Path, track: Path, name: str, settings: str = "") -> dict:
@@ -205,3 +209,24 @@ def test_a_lap_longer_than_the_firmware_records_falls_back_to_the_fixed_duty(tmp
     assert "race_course_max_m" in fw["why"]
     laps = report["race"]["lap_times_s"]
     assert max(laps) - min(laps) < 0.5  # the fixed follower from the first lap on
+
+
+@pytest.mark.skipif(shutil.which("node") is None, reason="node is not installed")
+def test_a_profiled_race_replays_bit_identical_under_micropython(tmp_path):
+    """The learning lap, the profile and its laps, under MicroPython 1.27 (WebAssembly),
+    command for command, within the robot's heap."""
+    from linefollow_sim.controller.mission import MissionParams
+    from linefollow_sim.spec import FirmwareSpec, RunSpec
+    from linefollow_sim.track import load_maze
+    from tests.conftest import ROOT, load_script
+
+    mpy = load_script(ROOT / "scripts" / "micropython_replay.py", "micropython_replay")
+    firmware = FirmwareSpec(params=MissionParams(algorithm="race"))
+    spec = RunSpec(load_maze(MAZES / "circuits" / "tight.toml"), seed=1, firmware=firmware)
+    path = tmp_path / "frames.jsonl"
+    result = mpy.record(spec, path)
+    assert result.status == "ok" and result.firmware["race"]["mode"] == "profile"
+    s = mpy.replay_in_micropython(path)
+    assert s["implementation"] == "micropython"
+    assert s["identical_ticks"] == s["ticks"], s["first_off"]
+    assert 0 < s["heap_peak_bytes"] < 190 * 1024  # the RP2040's MicroPython heap, about

@@ -25,6 +25,7 @@ from linefollow_sim.controller.mission.race_profile import (
     CoursePosition,
     CourseRecorder,
     curvature,
+    floats,
     side_marker,
     speed_profile,
 )
@@ -63,9 +64,9 @@ class RacePhase(Phase):
         self.why = ""  # why it races at a fixed duty
         self.course: CourseRecorder | None = None
         self.where: CoursePosition | None = None
-        self.speeds: list = []
-        self.kappa: list = []
-        self.caps: list = []
+        self.speeds = floats(0, 0.0)  # m/s planned at each sample of the learnt lap
+        self.kappa = floats(0, 0.0)  # its curvature, 1/m
+        self.caps = floats(0, 0.0)  # m/s at most there (lowered where the line was lost)
         self.laps = 0  # profiled laps begun
         self._marker = 0  # the side marker under the array last tick
         self._v = (0.0, 0.0, 0.0)  # (t, s, m/s): speed along the line
@@ -133,7 +134,7 @@ class RacePhase(Phase):
             self.kappa = curvature(
                 course.heading, course.turn_rad, p.race_spacing_m, CURVATURE_WINDOW
             )
-            self.caps = [p.race_top_mps] * len(self.kappa)
+            self.caps = floats(len(self.kappa), p.race_top_mps)
             self._plan(p)
             window = int(MATCH_WINDOW_M / p.race_spacing_m)
             where = CoursePosition(course, p.race_align_m, window)

@@ -19,8 +19,18 @@ Plain Python and math: runs under MicroPython.
 """
 
 import math
+from array import array
 
 LEFT_MARK, RIGHT_MARK = 1, 2  # a side marker's side
+
+
+def floats(n: int, value: float) -> array:
+    """``n`` single-precision floats (4 bytes each, where a list holds a pointer to a
+    boxed float: a recorded lap of 20 m at 1 cm is 8 kB a list, not 40)."""
+    out = array("f")
+    for _ in range(n):
+        out.append(value)
+    return out
 
 
 def wrap_pi(a: float) -> float:
@@ -50,7 +60,7 @@ class CourseRecorder:
         self.spacing_m = spacing_m
         self.max_samples = max_samples
         self.min_lap = int(min_lap_m / spacing_m)
-        self.heading: list = []  # rotation (rad) at sample i, i * spacing_m from the start
+        self.heading = floats(0, 0.0)  # rotation (rad) at sample i, i * spacing_m on
         self.markers: list = []  # (s_m, side) of each side marker seen
         self.lap_m = 0.0
         self.turn_rad = 0.0  # the lap's net turn: 2 pi round a loop, 0 on a figure-eight
@@ -62,7 +72,7 @@ class CourseRecorder:
 
     def begin(self, odo) -> None:  # noqa: ANN001 - the mission's Odometry
         self._s0 = odo.distance_m
-        self.heading = [odo.rotation_rad]
+        self.heading = floats(1, odo.rotation_rad)
 
     def start_s(self) -> float:
         """Encoder distance (m) where the lap began."""
@@ -112,18 +122,18 @@ class CourseRecorder:
         # Past the best match: the lap is that many samples.
         self.lap_m = at * self.spacing_m
         self.turn_rad = h[at] - h[0]
-        del h[at:]
+        self.heading = h[:at]
         self.markers = [mk for mk in self.markers if mk[0] < self.lap_m]
         self.closed = True
         return True
 
 
-def curvature(heading: list, turn_rad: float, spacing_m: float, window: int) -> list:
+def curvature(heading: array, turn_rad: float, spacing_m: float, window: int) -> array:
     """Signed curvature (1/m, left +) at each sample of a closed lap's recorded heading
     (``turn_rad`` the lap's net turn, added where the lap wraps round): the heading
     change over ``window`` samples either side."""
     n = len(heading)
-    out = [0.0] * n
+    out = floats(n, 0.0)
     span = 2 * window * spacing_m
     for i in range(n):
         out[i] = (
@@ -133,15 +143,15 @@ def curvature(heading: list, turn_rad: float, spacing_m: float, window: int) -> 
 
 
 def speed_profile(
-    kappa: list,
+    kappa: array,
     spacing_m: float,
     v_top: float,
     a_lat: float,
     a_motor: float,
     a_grip: float,
     a_brake: float,
-    caps: list | None = None,
-) -> list:
+    caps: array | None = None,
+) -> array:
     """The fastest speed (m/s) at each sample of a closed lap of curvatures ``kappa``.
 
     In a curve at most ``sqrt(a_lat / |k|)``; accelerating at most ``min(a_grip, a_motor
@@ -150,7 +160,7 @@ def speed_profile(
     further (stretches where the line was lost).
     """
     n = len(kappa)
-    v = [0.0] * n
+    v = floats(n, 0.0)
     for i in range(n):
         k = abs(kappa[i])
         top = v_top if k < 1e-9 else min(v_top, math.sqrt(a_lat / k))
@@ -274,7 +284,7 @@ class CoursePosition:
             self._move(best_k * sp)
 
 
-def unwrapped(h: list, turn_rad: float, j: int) -> float:
+def unwrapped(h: array, turn_rad: float, j: int) -> float:
     """Recorded heading at sample ``j`` of the lap repeated without end."""
     n = len(h)
     return h[j % n] + turn_rad * (j // n)
