@@ -230,3 +230,12 @@ def test_a_profiled_race_replays_bit_identical_under_micropython(tmp_path):
     assert s["implementation"] == "micropython"
     assert s["identical_ticks"] == s["ticks"], s["first_off"]
     assert 0 < s["heap_peak_bytes"] < 190 * 1024  # the RP2040's MicroPython heap, about
+
+
+def test_a_learnt_course_too_large_for_the_robot_is_refused_at_load(tmp_path, capsys):
+    params = tmp_path / "huge.toml"
+    params.write_text("race_spacing_m = 0.002\nrace_course_max_m = 200.0\n")
+    args = ["run", str(MAZES / "circuit.toml"), "--algorithm", "race"]
+    assert main(args + ["--controller", str(params), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "huge.toml" in err and "20000 samples" in err

@@ -13,6 +13,7 @@ from linefollow_sim.controller.params import Param, Params
 
 ALGORITHMS = ("mapping", "preference", "left-hand", "right-hand", "measure-line", "race")
 FOLLOWERS = ("pid", "bangbang", "paper")
+RACE_MAX_SAMPLES = 20000  # the learnt course's samples at most (4 lists of 4-byte floats)
 
 
 def _duty(name: str, default: float, doc: str) -> Param:
@@ -161,7 +162,14 @@ class MissionParams(Params):
             hi=1e6,
             lo_open=True,
         ),
-        _length("race_spacing_m", 0.01, "race: the learnt course's sample spacing", 0.1),
+        Param(
+            "race_spacing_m",
+            0.01,
+            "m",
+            "race: the learnt course's sample spacing",
+            lo=0.002,
+            hi=0.1,
+        ),
         Param(
             "race_course_max_m",
             20.0,
@@ -416,3 +424,9 @@ class MissionParams(Params):
             raise ValueError("probe_from_m must be below probe_ahead_m")
         if self.turn_slow_duty > self.turn_duty:
             raise ValueError("turn_slow_duty must not exceed turn_duty")
+        if self.race_course_max_m / self.race_spacing_m > RACE_MAX_SAMPLES:
+            raise ValueError(
+                "race_course_max_m / race_spacing_m: at most "
+                + str(RACE_MAX_SAMPLES)
+                + " samples of the learnt course"
+            )
