@@ -95,8 +95,13 @@ def test_a_race_on_a_line_that_ends_stops_lost(tmp_path):
         'name = "line"\nimage = "line.png"\nmm_per_px = 3.0\nstart = [10, 15, 0]\n'
         "finish = [40, 15]\nend_zone_size = 0\nlaps = 1\n"
     )
+    # The fixed-duty follower (the learning lap's PID may follow the tape's end round and
+    # back along the line instead: a line that ends is no circuit).
+    fixed = tmp_path / "fixed.toml"
+    fixed.write_text('race_mode = "fixed"\n')
     out = tmp_path / "o"
-    code = main(["run", str(track), "--algorithm", "race", "--no-png", "--out", str(out)])
+    args = ["run", str(track), "--algorithm", "race", "--controller", str(fixed)]
+    code = main(args + ["--no-png", "--out", str(out)])
     assert code == 1
     report = json.loads((out / "report.json").read_text())
     # It backs up to the line and tries again, more slowly, then ends lost (on this narrow

@@ -136,7 +136,7 @@ class MissionParams(Params):
         ),
         Param(
             "race_brake_share",
-            0.7,
+            0.8,
             "",
             "race: share of the grip the profile uses to brake and accelerate",
             lo=0.05,
@@ -155,7 +155,7 @@ class MissionParams(Params):
         # less force to spin the tyre with.
         Param(
             "race_duty_rate_per_s",
-            20.0,
+            30.0,
             "1/s",
             "race, on the profile: how fast a wheel's duty may grow",
             lo=0.0,

@@ -86,7 +86,6 @@ class RacePhase(Phase):
             n = int(p.race_course_max_m / p.race_spacing_m) + 1
             self.course = CourseRecorder(p.race_spacing_m, n, 0.5)
             self.course.begin(m.odo)
-            m.slew.rate = p.race_duty_rate_per_s
 
     def _fixed(self, why: str) -> None:
         self.mode = FIXED
@@ -141,10 +140,10 @@ class RacePhase(Phase):
             # The lap closed some way back: the position starts from there.
             where.start(course.start_s() + course.lap_m)
             self.where = where
+            m.slew.rate = p.race_duty_rate_per_s  # the learning lap kept the default
             self.mode = PROFILE
             self.laps = 1
         elif course.overflow:
-            m.slew.rate = m.p.max_duty_rate_per_s  # the fixed follower's, as it always was
             self._fixed(
                 "no closed lap within race_course_max_m ("
                 + str(m.p.race_course_max_m)
