@@ -150,6 +150,11 @@ def test_the_circuits_limit_is_a_point_mass_on_its_true_centre_line():
     fast = limit_lap(pts, dataclasses.replace(robot, wheel=WheelParams(grip_mu=3.0)))
     assert fast["limit_lap_s"] < limit["limit_lap_s"]  # more grip, a faster limit
     assert limit["limit_lap_s"] > float(ds.sum()) / limit["v_top_mps"]  # the curves cost
+    # The motors' force falls from the stall force (not from the grip) towards top speed.
+    assert limit["motor_mps2"] > 3 * limit["drive_mps2"]
+    # A differential drive's outer wheel at top speed holds its centre below it in a
+    # curve: that costs 9 % here (for comparison; the limit is the point mass's).
+    assert limit["wheels_limit_lap_s"] == pytest.approx(1.09 * limit["limit_lap_s"], rel=0.01)
 
 
 def test_a_race_report_gives_each_laps_ratio_to_the_limit(tmp_path):

@@ -132,14 +132,12 @@ def robot_limits(robot: RobotParams) -> dict[str, float]:
     }
 
 
-def limit_lap(pts: list[tuple[float, float]], robot: RobotParams) -> dict[str, Any]:
-    """The point mass's fastest lap on the closed polyline ``pts``."""
-    lim = robot_limits(robot)
-    ds, kappa = curvatures(smooth_closed(pts))
+def fastest_lap(ds: np.ndarray, cap: np.ndarray, lim: dict[str, float]) -> float:
+    """The lap time (s) of the fastest speed profile under ``cap`` (m/s per point) that
+    accelerates and brakes within ``lim``."""
+    v = cap.copy()
     n = len(ds)
     v_top = lim["v_top_mps"]
-    cap = np.minimum(v_top, np.sqrt(lim["lateral_mps2"] / np.maximum(kappa, 1e-9)))
-    v = cap.copy()
     for _ in range(2):  # twice round: a closed lap has no start at rest
         for i in range(n):  # accelerating: the motors' force falls with speed
             j = i - 1
@@ -149,10 +147,25 @@ def limit_lap(pts: list[tuple[float, float]], robot: RobotParams) -> dict[str, A
         for i in range(n - 1, -1, -1):  # braking into what comes next
             j = (i + 1) % n
             v[i] = min(v[i], math.sqrt(v[j] ** 2 + 2 * lim["brake_mps2"] * ds[i]))
-    lap = float(np.sum(ds / np.maximum(v, 1e-6)))
+    return float(np.sum(ds / np.maximum(v, 1e-6)))
+
+
+def limit_lap(pts: list[tuple[float, float]], robot: RobotParams) -> dict[str, Any]:
+    """The point mass's fastest lap on the closed polyline ``pts``; and, for comparison
+    (not the limit), the same with a differential drive's wheels: in a curve the outer
+    wheel runs ``1 + B |k| / 2`` times the centre's speed, so the centre at most
+    ``v_top / (1 + B |k| / 2)`` (``wheels_limit_lap_s``)."""
+    lim = robot_limits(robot)
+    ds, kappa = curvatures(smooth_closed(pts))
+    v_top = lim["v_top_mps"]
+    cap = np.minimum(v_top, np.sqrt(lim["lateral_mps2"] / np.maximum(kappa, 1e-9)))
+    lap = fastest_lap(ds, cap, lim)
+    half_base = robot.nominal.wheel_base_m / 2
+    wheels = fastest_lap(ds, np.minimum(cap, v_top / (1 + half_base * kappa)), lim)
     return {
         "limit_lap_s": round(lap, 4),
         "course_m": round(float(np.sum(ds)), 4),
         "limit_mean_mps": round(float(np.sum(ds)) / lap, 4),
         **{k: round(val, 4) for k, val in lim.items()},
+        "wheels_limit_lap_s": round(wheels, 4),
     }
