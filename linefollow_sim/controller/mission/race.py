@@ -13,10 +13,11 @@ distinctive curve. A lap longer than ``race_course_max_m`` (no closed lap record
 ``race_duty`` throughout (the firmware's report says which and why).
 
 Across a short loss of the line it keeps its last command for ``race_lost_m``; longer, it
-backs up straight (the way it came, so it rejoins the line heading the right way) for at
-most ``race_back_m``, and from then on goes slower there: on a profile, the stretch where
-it lost the line is planned at ``race_slow_down`` of its speed; without one, the cruise
-is. No line within the back-up: lost.
+backs up the way it came (each wheel back to where it was when the line was lost, then
+straight: it rejoins the line heading the right way) for at most ``race_back_m``. On a
+profile, the stretch where it lost the line is planned at ``race_slow_down`` of its speed
+from then on, and it goes on at the learning lap's pace until it finds the line; without
+one, the cruise is lowered. No line within the back-up: lost.
 """
 
 from linefollow_sim.controller.contract import Command
@@ -69,6 +70,7 @@ class RacePhase(Phase):
         self.caps = floats(0, 0.0)  # m/s at most there (lowered where the line was lost)
         self.laps = 0  # profiled laps begun
         self._marker = 0  # the side marker under the array last tick
+        self._lost_wheels = (0.0, 0.0)  # each wheel's distance (m) where the line was lost
         self._v = (0.0, 0.0, 0.0)  # (t, s, m/s): speed along the line
 
     def reset(self) -> None:
@@ -174,8 +176,13 @@ class RacePhase(Phase):
         # Open loop: the duty that runs at that speed (the speed measured lags the
         # braking by tens of milliseconds; closing the loop on it brakes late, then over).
         duty = target / p.race_top_mps
-        # The PID's steering alone (base 0): the outer wheel keeps some room to steer.
+        # The PID's steering alone (base 0); the outer wheel keeps some room to steer.
         u = m.follower.command(offset, t, m.odo, 0.0)[1]
+        # The recorded curve under the array fed forward: the wheel speed difference it
+        # takes (B k v), a share of it (the PID's offset does the rest, and corrects).
+        j = int(where.at(s + m.g.sensor_offset_m) / sp) % n
+        ff = 0.5 * self.kappa[j] * m.g.wheel_base_m * max(v, 0.0) / p.race_top_mps
+        u += p.race_feedforward * ff
         u = max(-1.0, min(1.0, u))
         duty = max(-1.0, min(1.0 - STEER_RESERVE * abs(u), duty))
         return Command(max(-1.0, min(1.0, duty - u)), max(-1.0, min(1.0, duty + u)))
@@ -189,12 +196,19 @@ class RacePhase(Phase):
                     + str(round(p.race_back_m * 100))
                     + " cm without finding it"
                 )
-            return Command(-self.BACK_DUTY, -self.BACK_DUTY)
+            return self._back(m)
         if self.lost_at is None:
             self.lost_at = s
+            self._lost_wheels = (m.odo.left_m, m.odo.right_m)
             where = self.where
             if where is not None:  # too fast here: slower there from the next lap on
                 self._slow_here(p, where.at(s))
+                # And slower now: the same turn at the learning lap's pace, so that a
+                # back-up straight finds the line again.
+                last = self.last
+                top = max(abs(last[0]), abs(last[1]), 1e-6)
+                k = min(1.0, p.race_learn_duty / top)
+                self.last = Command(last[0] * k, last[1] * k)
         if s - self.lost_at > p.race_lost_m:
             if self.recoveries >= p.race_max_recoveries:
                 return m.fail("lost the line " + str(self.recoveries + 1) + " times")
@@ -202,8 +216,19 @@ class RacePhase(Phase):
             self.recoveries += 1
             if self.mode != PROFILE:
                 self.pace *= p.race_slow_down
-            return Command(-self.BACK_DUTY, -self.BACK_DUTY)
+            return self._back(m)
         return self.last
+
+    def _back(self, m) -> Command:  # noqa: ANN001
+        """Back up the way it came: each wheel back to where it was when the line was
+        lost (undoing a turn made since, which a straight back-up would not), then
+        straight on back."""
+        left0, right0 = self._lost_wheels
+        dl, dr = m.odo.left_m - left0, m.odo.right_m - right0
+        most = max(dl, dr)
+        if most < 0.005:
+            return Command(-self.BACK_DUTY, -self.BACK_DUTY)
+        return Command(-self.BACK_DUTY * max(0.0, dl) / most, -self.BACK_DUTY * max(0.0, dr) / most)
 
     def _slow_here(self, p, at_m: float) -> None:  # noqa: ANN001
         """Plan the stretch before and after ``at_m`` (m along the lap) slower."""
