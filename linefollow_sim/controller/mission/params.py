@@ -152,7 +152,7 @@ class MissionParams(Params):
         ),
         # The array sees a curve 4 cm before the axle is in it, and a PID steers only once
         # the line is off centre: fed the recorded curvature ahead, the robot turns with
-        # the line (the laps of the 8-10 cm circuits 4-5 % faster).
+        # the line (the laps of the 8-10 cm circuits 3-4 % faster).
         Param(
             "race_feedforward",
             0.75,
