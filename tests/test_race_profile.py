@@ -239,3 +239,13 @@ def test_a_learnt_course_too_large_for_the_robot_is_refused_at_load(tmp_path, ca
     assert main(args + ["--controller", str(params), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert "huge.toml" in err and "20000 samples" in err
+
+
+def test_the_outer_sensors_read_robotrace_side_markers_on_the_learning_lap(tmp_path):
+    """sbends.toml has a start/goal marker on the right and a curvature marker on the left
+    (scripts/make_race_circuits.py): the 3pi+ row's outermost sensors see both."""
+    report = run_race(tmp_path, MAZES / "circuits" / "sbends.toml", "markers")
+    fw = report["firmware"]["race"]
+    assert report["status"] == "ok" and fw["mode"] == "profile"
+    assert fw["markers"] == 2
+    assert min(report["race"]["lap_ratio"]) <= 1.15
