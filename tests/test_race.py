@@ -23,12 +23,15 @@ def test_the_circuit_is_lapped_with_lap_times_in_the_report(tmp_path, capsys):
     race = report["race"]
     assert report["status"] == "ok" and race["finished"]
     assert race["laps"] == race["laps_done"] == 3 == len(race["lap_times_s"])
-    mean = sum(race["lap_times_s"]) / 3
-    assert all(abs(t - mean) < 0.02 * mean for t in race["lap_times_s"])  # steady laps
-    assert race["best_lap_s"] == min(race["lap_times_s"])
+    first, second, third = race["lap_times_s"]
+    # The first lap learns the course at a safe duty, the second runs most of it on the
+    # profile (its start is learnt again past the first curve), the third all of it.
+    assert first > 1.4 * third and first > second > third
+    assert race["best_lap_s"] == third
     assert race["off_track_s"] == 0.0  # the tuned follower never leaves the line
     lap_m = 3.84  # scripts/make_circuit.py
-    assert 0.5 < lap_m / mean < 1.5  # m/s: a real 3pi+ pace
+    assert 0.5 < lap_m / third < 1.5  # m/s: a real 3pi+ pace
+    assert report["firmware"]["race"]["mode"] == "profile"
     assert "race: 3 of 3 laps" in capsys.readouterr().out
 
 
@@ -92,8 +95,13 @@ def test_a_race_on_a_line_that_ends_stops_lost(tmp_path):
         'name = "line"\nimage = "line.png"\nmm_per_px = 3.0\nstart = [10, 15, 0]\n'
         "finish = [40, 15]\nend_zone_size = 0\nlaps = 1\n"
     )
+    # The fixed-duty follower (the learning lap's PID may follow the tape's end round and
+    # back along the line instead: a line that ends is no circuit).
+    fixed = tmp_path / "fixed.toml"
+    fixed.write_text('race_mode = "fixed"\n')
     out = tmp_path / "o"
-    code = main(["run", str(track), "--algorithm", "race", "--no-png", "--out", str(out)])
+    args = ["run", str(track), "--algorithm", "race", "--controller", str(fixed)]
+    code = main(args + ["--no-png", "--out", str(out)])
     assert code == 1
     report = json.loads((out / "report.json").read_text())
     # It backs up to the line and tries again, more slowly, then ends lost (on this narrow
@@ -142,6 +150,11 @@ def test_the_circuits_limit_is_a_point_mass_on_its_true_centre_line():
     fast = limit_lap(pts, dataclasses.replace(robot, wheel=WheelParams(grip_mu=3.0)))
     assert fast["limit_lap_s"] < limit["limit_lap_s"]  # more grip, a faster limit
     assert limit["limit_lap_s"] > float(ds.sum()) / limit["v_top_mps"]  # the curves cost
+    # The motors' force falls from the stall force (not from the grip) towards top speed.
+    assert limit["motor_mps2"] > 3 * limit["drive_mps2"]
+    # A differential drive's outer wheel at top speed holds its centre below it in a
+    # curve: that costs 9 % here (for comparison; the limit is the point mass's).
+    assert limit["wheels_limit_lap_s"] == pytest.approx(1.09 * limit["limit_lap_s"], rel=0.01)
 
 
 def test_a_race_report_gives_each_laps_ratio_to_the_limit(tmp_path):
@@ -154,8 +167,9 @@ def test_a_race_report_gives_each_laps_ratio_to_the_limit(tmp_path):
 
 
 def test_a_race_that_loses_the_line_backs_up_rejoins_it_and_slows_down(tmp_path):
-    """8 cm corners at the default race duty: the array overshoots; the firmware backs up
-    to the line, goes on more slowly, and finishes its laps (it used to stop lost)."""
+    """8 cm corners at the fixed follower's default race duty: the array overshoots; the
+    firmware backs up to the line, goes on more slowly, and finishes its laps (it used to
+    stop lost)."""
     r, w, h = 8.0, 100.0, 60.0
     pts = [(x, 0.0) for x in np.arange(r, w - r, 2.0)]
     for (cx, cy), a0, run in (
@@ -174,7 +188,10 @@ def test_a_race_that_loses_the_line_backs_up_rejoins_it_and_slows_down(tmp_path)
     track = tmp_path / "tight" / "tight.toml"
     assert main(["import", str(src), "--units", "cm", "--closed", "--out", str(track)]) == 0
     out = tmp_path / "o"
-    code = main(["run", str(track), "--algorithm", "race", "--no-png", "--out", str(out)])
+    fixed = tmp_path / "fixed.toml"
+    fixed.write_text('race_mode = "fixed"\n')
+    args = ["run", str(track), "--algorithm", "race", "--controller", str(fixed)]
+    code = main(args + ["--no-png", "--out", str(out)])
     report = json.loads((out / "report.json").read_text())
     assert code == 0 and report["race"]["laps_done"] == 3
     assert report["firmware"]["race"]["recoveries"] >= 1

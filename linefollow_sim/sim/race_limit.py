@@ -10,7 +10,8 @@ the robot's figures can drive on it (:func:`limit_lap`):
 - lateral acceleration at most ``mu g f`` (the grip of the driven wheels, which carry the
   share ``f`` of the weight), so ``v <= sqrt(mu g f / |k|)`` in a curve of curvature k;
 - forward acceleration at most the motors' (stall force falling linearly to zero at
-  ``v_top``, a DC motor's line) and the grip; braking at most the grip.
+  ``v_top``, a DC motor's line, moving the chassis and spinning up the wheels' inertia)
+  and at most the grip; braking at most the grip.
 
 The report's race section gives each lap's ratio to it. A line follower is not a point
 mass (it turns by wheel speed differences and corrects), so a ratio of 1 is out of reach.
@@ -120,34 +121,51 @@ def robot_limits(robot: RobotParams) -> dict[str, float]:
     v_top = min(robot.motor.no_load_speeds_radps()) * r
     grip = robot.wheel.grip_mu * GRAVITY_MPS2 * robot.chassis.wheel_load_fraction
     motor_force = 2 * robot.motor.stall_torque_nm / r
+    # The motors also spin up the wheels (and gearboxes): 2 I / r^2 more mass to move.
+    mass = robot.chassis.mass_kg + 2 * robot.wheel.inertia_kgm2 / r**2
     return {
         "v_top_mps": v_top,
         "lateral_mps2": grip,
         "brake_mps2": grip,
-        "drive_mps2": min(grip, motor_force / robot.chassis.mass_kg),
+        "drive_mps2": min(grip, motor_force / mass),
+        "motor_mps2": motor_force / mass,  # at standstill; falls to 0 at v_top
     }
 
 
-def limit_lap(pts: list[tuple[float, float]], robot: RobotParams) -> dict[str, Any]:
-    """The point mass's fastest lap on the closed polyline ``pts``."""
-    lim = robot_limits(robot)
-    ds, kappa = curvatures(smooth_closed(pts))
+def fastest_lap(ds: np.ndarray, cap: np.ndarray, lim: dict[str, float]) -> float:
+    """The lap time (s) of the fastest speed profile under ``cap`` (m/s per point) that
+    accelerates and brakes within ``lim``."""
+    v = cap.copy()
     n = len(ds)
     v_top = lim["v_top_mps"]
-    cap = np.minimum(v_top, np.sqrt(lim["lateral_mps2"] / np.maximum(kappa, 1e-9)))
-    v = cap.copy()
     for _ in range(2):  # twice round: a closed lap has no start at rest
         for i in range(n):  # accelerating: the motors' force falls with speed
             j = i - 1
-            a = min(lim["drive_mps2"], lim["drive_mps2"] * (1 - v[j] / v_top) + 1e-9)
+            # The grip, or the motors' force at this speed, whichever is less.
+            a = min(lim["drive_mps2"], lim["motor_mps2"] * (1 - v[j] / v_top) + 1e-9)
             v[i] = min(v[i], math.sqrt(v[j] ** 2 + 2 * a * ds[j]))
         for i in range(n - 1, -1, -1):  # braking into what comes next
             j = (i + 1) % n
             v[i] = min(v[i], math.sqrt(v[j] ** 2 + 2 * lim["brake_mps2"] * ds[i]))
-    lap = float(np.sum(ds / np.maximum(v, 1e-6)))
+    return float(np.sum(ds / np.maximum(v, 1e-6)))
+
+
+def limit_lap(pts: list[tuple[float, float]], robot: RobotParams) -> dict[str, Any]:
+    """The point mass's fastest lap on the closed polyline ``pts``; and, for comparison
+    (not the limit), the same with a differential drive's wheels: in a curve the outer
+    wheel runs ``1 + B |k| / 2`` times the centre's speed, so the centre at most
+    ``v_top / (1 + B |k| / 2)`` (``wheels_limit_lap_s``)."""
+    lim = robot_limits(robot)
+    ds, kappa = curvatures(smooth_closed(pts))
+    v_top = lim["v_top_mps"]
+    cap = np.minimum(v_top, np.sqrt(lim["lateral_mps2"] / np.maximum(kappa, 1e-9)))
+    lap = fastest_lap(ds, cap, lim)
+    half_base = robot.nominal.wheel_base_m / 2
+    wheels = fastest_lap(ds, np.minimum(cap, v_top / (1 + half_base * kappa)), lim)
     return {
         "limit_lap_s": round(lap, 4),
         "course_m": round(float(np.sum(ds)), 4),
         "limit_mean_mps": round(float(np.sum(ds)) / lap, 4),
         **{k: round(val, 4) for k, val in lim.items()},
+        "wheels_limit_lap_s": round(wheels, 4),
     }

@@ -328,7 +328,7 @@ class Mission:
             "navigator": nav.report(),
         }
         if self.p.algorithm == "race":  # how often it lost the line, and its pace after
-            out["race"] = {"recoveries": self.racing.recoveries, "pace": self.racing.pace}
+            out["race"] = self.racing.report()
         if self.p.algorithm == "follow":  # the box edges it crossed, the longest gap
             out["follow"] = self.contesting.report()
         return out

@@ -22,6 +22,7 @@ ALGORITHMS = (
     "follow",
 )
 FOLLOWERS = ("pid", "bangbang", "paper")
+RACE_MAX_SAMPLES = 20000  # the learnt course's samples at most (4 lists of 4-byte floats)
 
 
 def _duty(name: str, default: float, doc: str) -> Param:
@@ -95,6 +96,114 @@ class MissionParams(Params):
             "race: after each loss of the line, the cruise is this share of what it was",
             lo=0.3,
             hi=1.0,
+        ),
+        Param(
+            "race_mode",
+            "profile",
+            "",
+            "race: learn the course on a first lap at race_learn_duty, then drive a speed "
+            "profile on it (profile); or follow at race_duty throughout (fixed)",
+            choices=("profile", "fixed"),
+        ),
+        _duty("race_learn_duty", 0.5, "race: the learning lap's duty (safe on 8 cm corners)"),
+        # The nominal figures the profile is planned with: the datasheets', not the robot's
+        # truth (robot/params.py's defaults come from the same sheets).
+        Param(
+            "race_top_mps",
+            1.206,
+            "m/s",
+            "race: speed at full duty (30:1 Micro Metal Gearmotor MP 6V: 720 rpm, 32 mm wheel)",
+            lo=0.05,
+            hi=20.0,
+        ),
+        Param(
+            "race_motor_mps2",
+            24.3,
+            "m/s^2",
+            "race: the motors' acceleration from standstill, falling to 0 at race_top_mps "
+            "(2 x 0.0324 N m stall / 16 mm over 120 g + the wheels' inertia)",
+            lo=0.1,
+            hi=1000.0,
+        ),
+        Param(
+            "race_grip_mps2",
+            6.67,
+            "m/s^2",
+            "race: what the tyres hold, mu g f (silicone on melamine mu 0.8, 85 % of the "
+            "weight on the wheels)",
+            lo=0.1,
+            hi=100.0,
+        ),
+        Param(
+            "race_corner_share",
+            0.8,
+            "",
+            "race: share of the grip the profile uses across a curve (the follower's "
+            "corrections need the rest)",
+            lo=0.05,
+            hi=1.0,
+        ),
+        Param(
+            "race_brake_share",
+            0.8,
+            "",
+            "race: share of the grip the profile uses to brake and accelerate",
+            lo=0.05,
+            hi=1.0,
+        ),
+        Param(
+            "race_lead_s",
+            0.06,
+            "s",
+            "race: the speed asked for is the profile's this long ahead (the motors' lag)",
+            lo=0.0,
+            hi=1.0,
+        ),
+        # The array sees a curve 4 cm before the axle is in it, and a PID steers only once
+        # the line is off centre: fed the recorded curvature ahead, the robot turns with
+        # the line (the laps of the 8-10 cm circuits 3-4 % faster).
+        Param(
+            "race_feedforward",
+            0.75,
+            "",
+            "race, on the profile: share of the recorded curve's wheel speed difference "
+            "(under the array) fed forward to the steering",
+            lo=0.0,
+            hi=2.0,
+        ),
+        # The slew limit of a start from standstill (max_duty_rate_per_s) holds a wheel
+        # back for 75 ms out of every curve: at speed, its motor's back EMF leaves it far
+        # less force to spin the tyre with.
+        Param(
+            "race_duty_rate_per_s",
+            30.0,
+            "1/s",
+            "race, on the profile: how fast a wheel's duty may grow",
+            lo=0.0,
+            hi=1e6,
+            lo_open=True,
+        ),
+        Param(
+            "race_spacing_m",
+            0.01,
+            "m",
+            "race: the learnt course's sample spacing",
+            lo=0.002,
+            hi=0.1,
+        ),
+        Param(
+            "race_course_max_m",
+            20.0,
+            "m",
+            "race: the longest lap the firmware records (longer: the fixed-duty follower)",
+            lo=0.5,
+            hi=200.0,
+        ),
+        _length(
+            "race_align_m",
+            0.1,
+            "race: a marker or a curve moves the position along the course at most this far",
+            1.0,
         ),
         Param(
             "records",
@@ -279,6 +388,19 @@ class MissionParams(Params):
     race_back_m: float
     race_max_recoveries: int
     race_slow_down: float
+    race_mode: str
+    race_learn_duty: float
+    race_top_mps: float
+    race_motor_mps2: float
+    race_grip_mps2: float
+    race_corner_share: float
+    race_brake_share: float
+    race_lead_s: float
+    race_duty_rate_per_s: float
+    race_feedforward: float
+    race_spacing_m: float
+    race_course_max_m: float
+    race_align_m: float
     stop_at_point: int
     mapping: MappingParams
     contest: ContestParams
@@ -332,3 +454,9 @@ class MissionParams(Params):
             raise ValueError("probe_from_m must be below probe_ahead_m")
         if self.turn_slow_duty > self.turn_duty:
             raise ValueError("turn_slow_duty must not exceed turn_duty")
+        if self.race_course_max_m / self.race_spacing_m > RACE_MAX_SAMPLES:
+            raise ValueError(
+                "race_course_max_m / race_spacing_m: at most "
+                + str(RACE_MAX_SAMPLES)
+                + " samples of the learnt course"
+            )
