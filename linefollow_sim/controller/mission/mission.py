@@ -22,14 +22,12 @@ from linefollow_sim.controller.follow import BangBangFollower, PaperFollower, Pi
 from linefollow_sim.controller.line_sensor import LineSensor
 from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.controller.mission.calibrate import CalibratePhase
-from linefollow_sim.controller.mission.contest import ContestPhase, FollowNavigator
 from linefollow_sim.controller.mission.crossing import CrossingPhase, ToCentrePhase
 from linefollow_sim.controller.mission.end_zone import EndZonePhase, ReversePhase
 from linefollow_sim.controller.mission.following import FollowPhase
 from linefollow_sim.controller.mission.motion import LineAxis, SlewLimiter, WheelSpeed
 from linefollow_sim.controller.mission.params import MissionParams
 from linefollow_sim.controller.mission.phase import Idle, Phase
-from linefollow_sim.controller.mission.race import RaceNavigator, RacePhase
 from linefollow_sim.controller.mission.turning import BackUpPhase, StopPhase, TurnPhase
 from linefollow_sim.controller.navigation import HandRuleNavigator, Navigator, StopAtFirstDeadEnd
 from linefollow_sim.controller.odometry import Odometry
@@ -49,9 +47,15 @@ def navigator_for(params: MissionParams) -> Navigator:
         return PreferenceNavigator(params.preference)
     if algorithm == "measure-line":
         return StopAtFirstDeadEnd(params.stop_at_point)
+    # The race's and the contest's modules are loaded only for their own algorithm: on the
+    # robot, a mapping run's bytecode then leaves their share of the heap free.
     if algorithm == "race":
+        from linefollow_sim.controller.mission.race import RaceNavigator
+
         return RaceNavigator()
     if algorithm == "follow":
+        from linefollow_sim.controller.mission.contest import FollowNavigator
+
         return FollowNavigator()
     return HandRuleNavigator(LEFT if algorithm == "left-hand" else RIGHT)
 
@@ -162,8 +166,19 @@ class Mission:
         self.backing = BackUpPhase()
         self.end_zone = EndZonePhase()
         self.reversing = ReversePhase()
-        self.racing = RacePhase()
-        self.contesting = ContestPhase()
+        self.racing = None  # the race's phase, for --algorithm race only
+        self.contesting = None  # the contest's, for --algorithm follow only
+        extra: list = []
+        if params.algorithm == "race":
+            from linefollow_sim.controller.mission.race import RacePhase
+
+            self.racing = RacePhase()
+            extra.append(self.racing)
+        if params.algorithm == "follow":
+            from linefollow_sim.controller.mission.contest import ContestPhase
+
+            self.contesting = ContestPhase()
+            extra.append(self.contesting)
         self._phases: dict = {}
         for ph in (
             self.following,
@@ -174,11 +189,9 @@ class Mission:
             self.backing,
             self.end_zone,
             self.reversing,
-            self.racing,
-            self.contesting,
             Idle("done"),
             Idle("lost"),
-        ):
+        ) + tuple(extra):
             self._phases[ph.name] = ph
         self.phase = "calibrate"
         self._current: Phase = self.following  # once calibrated
@@ -327,8 +340,8 @@ class Mission:
             "navigator_name": nav.name,
             "navigator": nav.report(),
         }
-        if self.p.algorithm == "race":  # how often it lost the line, and its pace after
+        if self.racing is not None:  # how often it lost the line, and its pace after
             out["race"] = self.racing.report()
-        if self.p.algorithm == "follow":  # the box edges it crossed, the longest gap
+        if self.contesting is not None:  # the box edges it crossed, the longest gap
             out["follow"] = self.contesting.report()
         return out
