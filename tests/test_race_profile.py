@@ -249,3 +249,47 @@ def test_the_outer_sensors_read_robotrace_side_markers_on_the_learning_lap(tmp_p
     assert report["status"] == "ok" and fw["mode"] == "profile"
     assert fw["markers"] == 2
     assert min(report["race"]["lap_ratio"]) <= 1.15
+
+
+class _SweepOdometry:
+    def __init__(self) -> None:
+        self.rotation_rad = 0.0
+        self.left_m = self.right_m = 0.0
+
+
+class _SweepMission:
+    """What the race phase reads of the mission while it looks for a lost line."""
+
+    def __init__(self) -> None:
+        from linefollow_sim.controller.mission.params import MissionParams
+
+        self.p = MissionParams(algorithm="race")
+        self.odo = _SweepOdometry()
+        self.failed = ""
+
+    def fail(self, reason: str):
+        self.failed = reason
+        return race_module.Command(0.0, 0.0)
+
+
+def test_a_back_up_that_finds_nothing_sweeps_left_then_right_before_giving_up():
+    phase = race_module.RacePhase()
+    phase.mode = race_module.FIXED
+    m = _SweepMission()
+    s = 1.0
+    phase._lost(m, s)  # lost here
+    s += m.p.race_lost_m + 0.001
+    back = phase._lost(m, s)  # backs up
+    assert back[0] < 0 and back[1] < 0
+    s -= m.p.race_back_m + 0.001  # backed up all the way: nothing
+    turns = []
+    for _ in range(1000):
+        cmd = phase._lost(m, s)
+        if m.failed:
+            break
+        turns.append(1 if cmd[1] > cmd[0] else -1)
+        m.odo.rotation_rad += 0.01 * turns[-1]
+    assert turns[0] == 1 and -1 in turns  # left first, then right
+    assert m.odo.rotation_rad <= -race_module.RacePhase.SWEEP_RAD + 0.02  # as far right
+    assert max(turns[: turns.index(-1)]) == 1 and turns.index(-1) >= 99  # 1 rad left first
+    assert "swept" in m.failed and phase.sweeps == 1

@@ -17,8 +17,12 @@ backs up the way it came (each wheel back to where it was when the line was lost
 straight: it rejoins the line heading the right way) for at most ``race_back_m``. On a
 profile, the stretch where it lost the line is planned at ``race_slow_down`` of its speed
 from then on, and it goes on at the learning lap's pace until it finds the line; without
-one, the cruise is lowered. No line within the back-up: lost.
+one, the cruise is lowered. No line within the back-up: it sweeps, turning in place up to
+57 degrees to the left, then as far to the right, and takes the first line the array
+sees; none: lost.
 """
+
+import math
 
 from linefollow_sim.controller.contract import Command
 from linefollow_sim.controller.mission.phase import Phase
@@ -54,6 +58,10 @@ class RacePhase(Phase):
     name = "race"
 
     BACK_DUTY = 0.3  # backing up to the line: slow and straight
+    SWEEP_DUTY = 0.25  # turning in place to look for it after a back-up found nothing
+    # How far either way the sweep turns: past it, a line found would be rejoined the
+    # wrong way round more often than not (the robot was heading along it when it lost it).
+    SWEEP_RAD = 1.0
 
     def __init__(self) -> None:
         self.lost_at: float | None = None  # distance where the array last lost the line
@@ -72,10 +80,14 @@ class RacePhase(Phase):
         self._marker = 0  # the side marker under the array last tick
         self._lost_wheels = (0.0, 0.0)  # each wheel's distance (m) where the line was lost
         self._v = (0.0, 0.0, 0.0)  # (t, s, m/s): speed along the line
+        self.sweep_from: float | None = None  # the rotation (rad) where the sweep began
+        self.sweep_side = 1  # 1 turning left (first), -1 turning right
+        self.sweeps = 0  # back-ups that had to sweep for the line
 
     def reset(self) -> None:
         self.lost_at = None
         self.back_from = None
+        self.sweep_from = None
 
     def _begin(self, m) -> None:  # noqa: ANN001 - the mission
         p = m.p
@@ -111,6 +123,7 @@ class RacePhase(Phase):
             return self._lost(m, s)
         self.lost_at = None
         self.back_from = None
+        self.sweep_from = None
         if where is not None:
             self.last = self._profiled(m, t, s, offset, where)
             return self.last
@@ -190,12 +203,8 @@ class RacePhase(Phase):
     def _lost(self, m, s: float) -> Command:  # noqa: ANN001
         p = m.p
         if self.back_from is not None:  # backing up (s falls as the wheels reverse)
-            if self.back_from - s > p.race_back_m:
-                return m.fail(
-                    "lost the line and backed up "
-                    + str(round(p.race_back_m * 100))
-                    + " cm without finding it"
-                )
+            if self.sweep_from is not None or self.back_from - s > p.race_back_m:
+                return self._sweep(m)
             return self._back(m)
         if self.lost_at is None:
             self.lost_at = s
@@ -230,6 +239,28 @@ class RacePhase(Phase):
             return Command(-self.BACK_DUTY, -self.BACK_DUTY)
         return Command(-self.BACK_DUTY * max(0.0, dl) / most, -self.BACK_DUTY * max(0.0, dr) / most)
 
+    def _sweep(self, m) -> Command:  # noqa: ANN001
+        """Backed up ``race_back_m`` without finding the line: turn in place up to
+        SWEEP_RAD to the left, then as far to the right, until the array sees it."""
+        rot = m.odo.rotation_rad
+        if self.sweep_from is None:
+            self.sweep_from = rot
+            self.sweep_side = 1
+            self.sweeps += 1
+        turned = rot - self.sweep_from
+        if self.sweep_side == 1 and turned >= self.SWEEP_RAD:
+            self.sweep_side = -1
+        if self.sweep_side == -1 and turned <= -self.SWEEP_RAD:
+            return m.fail(
+                "lost the line, backed up "
+                + str(round(m.p.race_back_m * 100))
+                + " cm and swept "
+                + str(round(math.degrees(self.SWEEP_RAD)))
+                + " degrees either way without finding it"
+            )
+        d = self.SWEEP_DUTY * self.sweep_side
+        return Command(-d, d)
+
     def _slow_here(self, p, at_m: float) -> None:  # noqa: ANN001
         """Plan the stretch before and after ``at_m`` (m along the lap) slower."""
         sp = p.race_spacing_m
@@ -243,6 +274,7 @@ class RacePhase(Phase):
     def report(self) -> dict:
         """What the race firmware did: its mode, why, the course it learnt."""
         out = {"recoveries": self.recoveries, "pace": self.pace, "mode": self.mode}
+        out["sweeps"] = self.sweeps
         if self.why:
             out["why"] = self.why
         where = self.where
