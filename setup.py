@@ -5,6 +5,9 @@ the package installs without the extension: the world then runs its pure-Python
 reference path (``linefollow-sim --version`` says which core is in use).
 """
 
+import compileall
+from pathlib import Path
+
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
@@ -28,6 +31,10 @@ class OptionalBuildExt(build_ext):
             super().run()
         except Exception as exc:
             print(f"linefollow-sim: compiled tick core not built ({exc}); using pure Python")
+        if self.inplace:
+            # An editable install runs the source tree: its bytecode compiled now, not by
+            # the first run (a wheel's is compiled by pip as it installs it).
+            compileall.compile_dir(str(Path(__file__).parent / "linefollow_sim"), quiet=1)
 
 
 setup(

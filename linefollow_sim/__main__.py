@@ -1,7 +1,6 @@
 """``python -m linefollow_sim``: the same entry point as the ``linefollow-sim`` script."""
 
-import sys
+from linefollow_sim.cli import entry
 
-from linefollow_sim.cli import main
-
-sys.exit(main())
+if __name__ == "__main__":
+    entry()

@@ -7,6 +7,7 @@ Exit codes: 0 mission succeeded; 1 mission failed (the report says why); 2 bad i
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import sys
 import warnings
@@ -83,7 +84,10 @@ def _show_warning(
 
 def main(argv: list[str] | None = None) -> int:
     warnings.showwarning = _show_warning
-    args = parser().parse_args(argv)
+    return _dispatch(parser().parse_args(argv))
+
+
+def _dispatch(args: argparse.Namespace) -> int:
     try:
         return COMMANDS[args.command](args)
     except BrokenPipeError:  # `... | head`: the reader has what it wanted
@@ -98,3 +102,25 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as exc:
         print(f"linefollow-sim: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+
+
+# Commands whose clean-up the interpreter's shutdown does (a worker pool's, a Dask
+# cluster's atexit hooks): they end through sys.exit, the others without the shutdown.
+_NORMAL_EXIT = frozenset({"batch"})
+
+
+def entry() -> None:
+    """The ``linefollow-sim`` script: :func:`main`, then, once stdout and stderr are
+    flushed, the process ends at once (``os._exit``, the exit status kept): the
+    interpreter's shutdown (freeing every object, about 0.05 s) does nothing a run needs.
+    Every file a command writes is closed before it returns."""
+    warnings.showwarning = _show_warning
+    args = parser().parse_args()  # --help, --version, a usage error: SystemExit as usual
+    code = _dispatch(args)
+    if args.command in _NORMAL_EXIT:
+        sys.exit(code)
+    for stream in (sys.stdout, sys.stderr):
+        # A closed pipe, a closed stream: nothing more can be said on it.
+        with contextlib.suppress(OSError, ValueError):
+            stream.flush()
+    os._exit(code)

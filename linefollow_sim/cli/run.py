@@ -22,7 +22,6 @@ from linefollow_sim.cli.common import (
     seed,
 )
 from linefollow_sim.errors import InputError, ParamsError
-from linefollow_sim.evaluation.map_grading import fig3_table
 from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.options import RunOptions, build_spec
 from linefollow_sim.render.outputs import write_outputs
@@ -171,6 +170,8 @@ def write_run_outputs(result: RunResult, report: dict[str, Any], args: argparse.
         video_speed=args.video_speed,
     )
     if args.table and "mapping" in report:
+        from linefollow_sim.evaluation.map_grading import fig3_table
+
         print(fig3_table(report["mapping"]))
 
 

@@ -6,6 +6,7 @@ import argparse
 import math
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from linefollow_sim import __version__
 from linefollow_sim.cli.common import (
@@ -18,24 +19,18 @@ from linefollow_sim.cli.common import (
     positive_int,
     seed,
 )
-from linefollow_sim.controller.mission import MissionParams
 from linefollow_sim.errors import InputError
-from linefollow_sim.evaluation.report import write_json
-from linefollow_sim.experiments.distance import (
-    CALIBRATION_LENGTHS_M,
-    Placement,
-    calibrate,
-    distance_table,
-    format_table,
-    robot_instance,
-    write_calibration_toml,
-)
-from linefollow_sim.options import RunOptions, build_mission
-from linefollow_sim.robot.params import RobotParams, load_robot_params, write_robot_toml
+
+if TYPE_CHECKING:  # the experiments' modules load with the command that runs them
+    from linefollow_sim.controller.mission import MissionParams
+    from linefollow_sim.experiments.distance import Placement
+    from linefollow_sim.robot.params import RobotParams
 
 
 def _robot_and_mission(args: argparse.Namespace) -> tuple[RobotParams, MissionParams]:
     from linefollow_sim.cli.common import builtin_settings
+    from linefollow_sim.options import RunOptions, build_mission
+    from linefollow_sim.robot.params import RobotParams, load_robot_params
 
     robot = load_robot_params(args.robot) if args.robot else RobotParams()
     options = RunOptions(
@@ -64,6 +59,8 @@ def _add_placement(p: argparse.ArgumentParser) -> None:
 
 
 def _placement(args: argparse.Namespace) -> Placement:
+    from linefollow_sim.experiments.distance import Placement
+
     return Placement(math.radians(args.place_heading_deg), args.place_lateral_mm / 1000)
 
 
@@ -143,6 +140,14 @@ def add_distance_table(sub: argparse._SubParsersAction) -> None:
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
+    from linefollow_sim.experiments.distance import (
+        CALIBRATION_LENGTHS_M,
+        calibrate,
+        robot_instance,
+        write_calibration_toml,
+    )
+    from linefollow_sim.robot.params import write_robot_toml
+
     robot, mission = _robot_and_mission(args)
     robot = robot_instance(robot, args.robot_seed)
     lengths = args.lengths or CALIBRATION_LENGTHS_M
@@ -165,6 +170,9 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
 
 
 def cmd_distance_table(args: argparse.Namespace) -> int:
+    from linefollow_sim.evaluation.report import write_json
+    from linefollow_sim.experiments.distance import calibrate, distance_table, format_table
+
     robot, mission = _robot_and_mission(args)
     robots = args.robots
     if robots is None:

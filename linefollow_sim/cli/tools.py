@@ -23,8 +23,6 @@ from linefollow_sim.cli.common import (
 from linefollow_sim.errors import ParamsError
 from linefollow_sim.options import RunOptions
 from linefollow_sim.spec import SimParams
-from linefollow_sim.track import load_maze
-from linefollow_sim.track.generate import generate_mapping, junction_count, write_maze_toml
 
 
 def add_generate(sub: argparse._SubParsersAction) -> None:
@@ -46,6 +44,9 @@ def add_generate(sub: argparse._SubParsersAction) -> None:
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
+    from linefollow_sim.track import load_maze
+    from linefollow_sim.track.generate import generate_mapping, junction_count, write_maze_toml
+
     try:
         data = generate_mapping(args.cols, args.rows, args.loops, args.seed)
     except ValueError as exc:

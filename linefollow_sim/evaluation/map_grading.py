@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import math
 
-import networkx as nx
-
 from linefollow_sim.track.model import Maze
 
 
@@ -79,6 +77,8 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
     plan = mapping.get("plan") or {}
     path = plan.get("path") or []
     path_names = [matches.get(p) for p in path]
+    import networkx as nx  # here only: a run that maps nothing never imports it
+
     g = maze.graph()
     path_optimal = False
     plan_true_m = None

@@ -9,7 +9,6 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import networkx as nx
 import numpy as np
 
 from linefollow_sim.errors import InputError
@@ -22,6 +21,8 @@ MAX_TRACE_STEPS = 200_000  # 400 m of line: a trace that has not closed by then 
 
 def path_centre_line(maze: Maze) -> list[tuple[float, float]]:
     """The centre line (m) of the shortest start-to-goal path of a maze with a graph."""
+    import networkx as nx
+
     try:
         names = nx.shortest_path(maze.graph(), maze.start, maze.goal, weight="length_m")
     except nx.NetworkXNoPath:

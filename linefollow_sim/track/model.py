@@ -10,9 +10,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import StrEnum
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import networkx as nx
+if TYPE_CHECKING:  # imported where a graph is built: a run that grades no map never needs it
+    import networkx as nx
 
 #: Unit vectors of the four axis directions, keyed by the paper's absolute numbers
 #: (Section III: east = 1, north = 2, west = 3, south = 4).
@@ -185,6 +186,8 @@ class Maze:
 
     def graph(self) -> nx.Graph:
         """The true maze as a weighted graph (edge attribute ``length_m``)."""
+        import networkx as nx
+
         g = nx.Graph()
         for p, xy in self.points.items():
             g.add_node(p, pos=xy, kind=self.kind(p).value)
@@ -196,6 +199,8 @@ class Maze:
         """Length of the shortest start-to-goal path on the true maze (NaN: no graph)."""
         if not self.edges:
             return math.nan
+        import networkx as nx
+
         try:
             return float(
                 nx.shortest_path_length(self.graph(), self.start, self.goal, weight="length_m")

@@ -18,7 +18,6 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-import cv2
 import numpy as np
 
 from linefollow_sim.errors import ParamsError
@@ -102,6 +101,8 @@ class Floor:
                 if self.heights is not None or self.patches:
                     out[r0:r1] = self._imperfect(part, part, 0, r0, 0.0)
             return out
+        import cv2  # here and in the curves' drawing only: a floor's own tools need none
+
         sigma_px = sigma_m / self.resolution_m
         pad = int(math.ceil(4 * sigma_px)) + 1
         strip = max(512, 8 * pad)
@@ -123,6 +124,8 @@ class Floor:
         """Rows r0.. of the sensors' view on an uneven floor and under patches (see
         :mod:`linefollow_sim.track.defects`). ``part``: the strip's unblurred reflectance,
         padded by ``skip`` rows above."""
+        import cv2
+
         from linefollow_sim.track.defects import SENSOR_HEIGHT_MM
 
         rows, cols = seen.shape
@@ -347,6 +350,8 @@ def _draw_piece(
 ) -> None:
     """One piece of a curved tape (area coverage to 1/64 pixel); ``cut``: the curve's
     samples, normals and damage, this piece starting at sample ``first``."""
+    import cv2
+
     res = floor.resolution_m
     half = width_m / 2
     xs = [p[0] for p in line]
@@ -391,6 +396,8 @@ def _cut_piece(
 ) -> None:
     """Gaps and wear into one piece's fine raster: between consecutive damaged samples,
     the tape's full width (and a little) is cleared and what remains of it drawn back."""
+    import cv2
+
     pts, normal, damage = cut
     # Past the piece's own samples by a tape width: the round caps its neighbours' pieces
     # draw at their ends reach into this one, and are cut too.
