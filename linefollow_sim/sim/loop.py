@@ -76,7 +76,9 @@ class RunResult:
     firmware: dict[str, Any]  # the firmware's report() ({} if it has none)
     firmware_name: str
     stages: list[StageResult]
-    floor: Floor = field(repr=False)
+    # The floor raster, or None where the run let it go (see _Run): then :attr:`floor`
+    # draws it again, for the renders only.
+    kept_floor: Floor | None = field(repr=False)
     truth: dict[str, Any] = field(default_factory=dict)  # the simulated robot's true figures
     error: str = ""  # firmware_error: the traceback or the broken rule
     tick_core: str = "python"  # which tick core ran the world: python | compiled
@@ -87,6 +89,16 @@ class RunResult:
 
     def stage(self, name: str) -> StageResult | None:
         return next((st for st in self.stages if st.name == name), None)
+
+    @property
+    def floor(self) -> Floor:
+        """The floor the run was on (the same raster, drawn again if it was let go)."""
+        if self.kept_floor is None:
+            sim = self.spec.sim
+            self.kept_floor = rasterise(
+                self.spec.maze, sim.raster_resolution_m, max_mb=sim.max_raster_mb
+            )
+        return self.kept_floor
 
 
 def _check_start_pose(maze: Any, floor: Floor) -> None:
@@ -110,7 +122,9 @@ class _Run:
         self.spec = spec
         self.wall0 = time.perf_counter()
         rng = np.random.default_rng(spec.seed)
-        self.floor = floor or rasterise(maze, sim.raster_resolution_m, max_mb=sim.max_raster_mb)
+        self.floor: Floor | None = floor or rasterise(
+            maze, sim.raster_resolution_m, max_mb=sim.max_raster_mb
+        )
         if not maze.graph_known:  # a track whose file states its start pose: on the line?
             _check_start_pose(maze, self.floor)
         self.start_pose = sim.placed(maze.start_pose())
@@ -134,8 +148,9 @@ class _Run:
         self.placed_once = False
         self.ended = False  # the firmware ended the run itself
         self.race_over = False
+        self.extent_m = self.floor.extent_m
         self.watch = StallWatch(
-            self.floor.extent_m, sim.stall_s, len(maze.points) if maze.graph_known else None
+            self.extent_m, sim.stall_s, len(maze.points) if maze.graph_known else None
         )
         self.judge = None
         if maze.laps:
@@ -144,6 +159,11 @@ class _Run:
             self.judge = RaceJudge(
                 maze, self.floor, self.world.ir.sensor_positions, self.tick_s, spec.robot
             )
+        if floor is None and maze.image is None and not maze.laps:
+            # The sensors have their blurred floor: the coverage raster (1 byte a pixel,
+            # 56 MB on a 24x24 maze) is not read again during the run. A render draws it
+            # again from the maze (RunResult.floor); a race judge reads it every tick.
+            self.floor = None
 
     def end_stage(self, t: float, goal_reached: bool, stopped: bool, finished: bool) -> None:
         self.stages.append(
@@ -164,7 +184,7 @@ class _Run:
         sim, world, log, maze = self.spec.sim, self.world, self.log, self.spec.maze
         ticks_per_log = max(1, round(sim.log_period_s / self.tick_s))
         max_ticks = math.ceil(sim.max_time_s / self.tick_s)
-        x_lo, y_lo, x_hi, y_hi = self.floor.extent_m
+        x_lo, y_lo, x_hi, y_hi = self.extent_m
         margin = sim.off_floor_margin_m
         zx0, zy0, zx1, zy1 = maze.end_zone_box_m()
         px, py, _ = world.pose()
@@ -326,7 +346,7 @@ def simulate(
         firmware=report,
         firmware_name=link.name if link is not None else "firmware",
         stages=run.stages,
-        floor=run.floor,
+        kept_floor=run.floor,
         truth=world.truth(),
         error=run.error,
         tick_core=world.core,

@@ -28,7 +28,10 @@ DEFAULT_MARGIN_M = 0.15  # floor beyond the maze, room for the robot's body
 DEFAULT_MAX_RASTER_MB = 1024.0
 BYTES_PER_PIXEL = 5  # the coverage (uint8) and the blurred reflectance (float32)
 _FULL = 255
-START_CLEAR_M = 0.12  # imperfect floors: the tape where the robot starts is whole
+START_CLEAR_M = 0.12
+# Rows per strip of the sensors' blurred floor: a 7.7 m wide floor's strip arrays are
+# 4 MB each (the kernel's padding, 9 rows at 1 mm, recomputed per strip: +14 % work).
+BLUR_STRIP_ROWS = 128  # imperfect floors: the tape where the robot starts is whole
 
 
 @dataclass(frozen=True)
@@ -86,37 +89,46 @@ class Floor:
     def blurred(self, sigma_m: float) -> np.ndarray:
         """Reflectance seen through a Gaussian sensor footprint of std ``sigma_m`` (float32).
 
-        Built from the coverage in strips of rows, so that only one float32 image of the
-        whole floor exists at a time (the result).
+        Built from the coverage in strips of rows (:data:`BLUR_STRIP_ROWS`, each padded by
+        the kernel's reach, so each row is what a blur of the whole floor gives it): beside
+        the result, only a few strip-sized arrays exist at a time.
         """
         rows, cols = self.coverage.shape
         out = np.empty((rows, cols), dtype=np.float32)
         lo = np.float32(self.floor_reflectance)
         k = np.float32((self.tape_reflectance - self.floor_reflectance) / _FULL)
+        imperfect = self.heights is not None or bool(self.patches)
         if sigma_m <= 0:
-            for r0 in range(0, rows, 2048):
-                r1 = min(rows, r0 + 2048)
-                part = lo + self.coverage[r0:r1].astype(np.float32) * k
-                out[r0:r1] = part
-                if self.heights is not None or self.patches:
-                    out[r0:r1] = self._imperfect(part, part, 0, r0, 0.0)
+            for r0 in range(0, rows, BLUR_STRIP_ROWS):
+                r1 = min(rows, r0 + BLUR_STRIP_ROWS)
+                part = self._reflectance_rows(r0, r1, lo, k)
+                out[r0:r1] = self._imperfect(part, part, 0, r0, 0.0) if imperfect else part
             return out
         import cv2  # here and in the curves' drawing only: a floor's own tools need none
 
         sigma_px = sigma_m / self.resolution_m
         pad = int(math.ceil(4 * sigma_px)) + 1
-        strip = max(512, 8 * pad)
+        strip = max(BLUR_STRIP_ROWS, 2 * pad)
         for r0 in range(0, rows, strip):
             r1 = min(rows, r0 + strip)
             a, b = max(0, r0 - pad), min(rows, r1 + pad)
-            part = lo + self.coverage[a:b].astype(np.float32) * k
+            part = self._reflectance_rows(a, b, lo, k)
             blurred = cv2.GaussianBlur(
                 part, (0, 0), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_REPLICATE
             )
             out[r0:r1] = blurred[r0 - a : r1 - a]
-            if self.heights is not None or self.patches:
+            del blurred
+            if imperfect:
                 out[r0:r1] = self._imperfect(out[r0:r1], part, r0 - a, r0, sigma_px)
         return out
+
+    def _reflectance_rows(self, a: int, b: int, lo: np.float32, k: np.float32) -> np.ndarray:
+        """Rows a..b of the unblurred reflectance, float32: ``lo + coverage * k``, the
+        same float32 operations as :attr:`image`, in one array (no temporaries)."""
+        part = self.coverage[a:b].astype(np.float32)
+        part *= k
+        part += lo
+        return part
 
     def _imperfect(
         self, seen: np.ndarray, part: np.ndarray, skip: int, r0: int, sigma_px: float
