@@ -52,3 +52,43 @@ def test_a_floor_handed_in_is_kept_and_the_report_is_the_same() -> None:
     for r in (a, b):
         r.pop("wall_time_s")
     assert a == b
+
+
+IMPERFECT = """name = "worn"
+start = "S"
+goal = "F"
+edges = [["S", "A"], ["A", "B"], ["B", "F"]]
+[points]
+S = [0, 0]
+A = [0, 80]
+B = [60, 80]
+F = [60, 20]
+[imperfections]
+seed = 3
+gaps_per_m = 2
+worn_edge_cm = 0.4
+patches_per_m2 = 20
+height_sd_mm = 1.0
+"""
+
+
+def _same_blur(maze) -> None:  # noqa: ANN001
+    from linefollow_sim.track.raster import sensor_floor
+
+    sigma_m = RobotParams().ir.footprint_sigma_m
+    floor = rasterise(maze)
+    seen = sensor_floor(maze, sigma_m)
+    assert seen.extent_m == floor.extent_m and seen.shape == floor.shape
+    expected = floor.blurred(sigma_m)
+    assert np.array_equal(seen.blurred(sigma_m).view(np.uint32), expected.view(np.uint32))
+
+
+def test_the_sensor_floor_blurs_in_its_own_memory_bit_for_bit() -> None:
+    _same_blur(load_maze(ROOT / "mazes" / "paper_fig2.toml"))
+    _same_blur(load_maze(ROOT / "mazes" / "paper_fig2_curved.toml"))  # curves: cv2 drawn
+
+
+def test_the_sensor_floor_of_an_imperfect_floor_is_the_same(tmp_path: Path) -> None:
+    path = tmp_path / "worn.toml"
+    path.write_text(IMPERFECT)
+    _same_blur(load_maze(path))

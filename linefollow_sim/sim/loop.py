@@ -40,7 +40,7 @@ from linefollow_sim.sim.link.base import FirmwareFault, Link
 from linefollow_sim.sim.runlog import RunLog
 from linefollow_sim.sim.watchdog import CHECK_EVERY, StallWatch
 from linefollow_sim.spec import RunSpec
-from linefollow_sim.track.raster import Floor, rasterise
+from linefollow_sim.track.raster import Floor, rasterise, sensor_floor
 
 # Firmware statuses that are not failures (the run is then graded by where it stopped).
 _NOT_FAILURES = (RUNNING, EXPLORED, FINISHED, "", "ok", "done")
@@ -122,9 +122,19 @@ class _Run:
         self.spec = spec
         self.wall0 = time.perf_counter()
         rng = np.random.default_rng(spec.seed)
-        self.floor: Floor | None = floor or rasterise(
-            maze, sim.raster_resolution_m, max_mb=sim.max_raster_mb
-        )
+        # A graph maze's floor built here, with no race judge to read its coverage: the
+        # sensors' blur alone is made (sensor_floor), and RunResult.floor draws the
+        # coverage again if a render asks for it.
+        release = floor is None and maze.image is None and maze.graph_known and not maze.laps
+        if release:
+            self.floor: Floor | None = sensor_floor(
+                maze,
+                spec.robot.ir.footprint_sigma_m,
+                sim.raster_resolution_m,
+                max_mb=sim.max_raster_mb,
+            )
+        else:
+            self.floor = floor or rasterise(maze, sim.raster_resolution_m, max_mb=sim.max_raster_mb)
         if not maze.graph_known:  # a track whose file states its start pose: on the line?
             _check_start_pose(maze, self.floor)
         self.start_pose = sim.placed(maze.start_pose())
@@ -159,11 +169,8 @@ class _Run:
             self.judge = RaceJudge(
                 maze, self.floor, self.world.ir.sensor_positions, self.tick_s, spec.robot
             )
-        if floor is None and maze.image is None and not maze.laps:
-            # The sensors have their blurred floor: the coverage raster (1 byte a pixel,
-            # 56 MB on a 24x24 maze) is not read again during the run. A render draws it
-            # again from the maze (RunResult.floor); a race judge reads it every tick.
-            self.floor = None
+        if release:
+            self.floor = None  # the blur is the sensors' now; nothing else reads the floor
 
     def end_stage(self, t: float, goal_reached: bool, stopped: bool, finished: bool) -> None:
         self.stages.append(

@@ -31,7 +31,7 @@ _FULL = 255
 START_CLEAR_M = 0.12
 # Rows per strip of the sensors' blurred floor: a 7.7 m wide floor's strip arrays are
 # 4 MB each (the kernel's padding, 9 rows at 1 mm, recomputed per strip: +14 % work).
-BLUR_STRIP_ROWS = 128  # imperfect floors: the tape where the robot starts is whole
+BLUR_STRIP_ROWS = 128
 
 
 @dataclass(frozen=True)
@@ -95,21 +95,38 @@ class Floor:
         """
         rows, cols = self.coverage.shape
         out = np.empty((rows, cols), dtype=np.float32)
+        self._blur_into(out, sigma_m, range(0, rows, self._strip(sigma_m)))
+        return out
+
+    def _strip(self, sigma_m: float) -> int:
+        """Rows per strip of :meth:`blurred` (at least twice the kernel's padding)."""
+        if sigma_m <= 0:
+            return BLUR_STRIP_ROWS
+        return max(BLUR_STRIP_ROWS, 2 * self._pad(sigma_m / self.resolution_m))
+
+    @staticmethod
+    def _pad(sigma_px: float) -> int:
+        return int(math.ceil(4 * sigma_px)) + 1
+
+    def _blur_into(self, out: np.ndarray, sigma_m: float, starts: range) -> None:
+        """The strips of :meth:`blurred` starting at ``starts``, in that order, into ``out``
+        (each strip's coverage rows are copied before its rows of ``out`` are written)."""
+        rows = self.coverage.shape[0]
+        strip = self._strip(sigma_m)
         lo = np.float32(self.floor_reflectance)
         k = np.float32((self.tape_reflectance - self.floor_reflectance) / _FULL)
         imperfect = self.heights is not None or bool(self.patches)
         if sigma_m <= 0:
-            for r0 in range(0, rows, BLUR_STRIP_ROWS):
-                r1 = min(rows, r0 + BLUR_STRIP_ROWS)
+            for r0 in starts:
+                r1 = min(rows, r0 + strip)
                 part = self._reflectance_rows(r0, r1, lo, k)
                 out[r0:r1] = self._imperfect(part, part, 0, r0, 0.0) if imperfect else part
-            return out
+            return
         import cv2  # here and in the curves' drawing only: a floor's own tools need none
 
         sigma_px = sigma_m / self.resolution_m
-        pad = int(math.ceil(4 * sigma_px)) + 1
-        strip = max(BLUR_STRIP_ROWS, 2 * pad)
-        for r0 in range(0, rows, strip):
+        pad = self._pad(sigma_px)
+        for r0 in starts:
             r1 = min(rows, r0 + strip)
             a, b = max(0, r0 - pad), min(rows, r1 + pad)
             part = self._reflectance_rows(a, b, lo, k)
@@ -120,7 +137,6 @@ class Floor:
             del blurred
             if imperfect:
                 out[r0:r1] = self._imperfect(out[r0:r1], part, r0 - a, r0, sigma_px)
-        return out
 
     def _reflectance_rows(self, a: int, b: int, lo: np.float32, k: np.float32) -> np.ndarray:
         """Rows a..b of the unblurred reflectance, float32: ``lo + coverage * k``, the
@@ -254,6 +270,7 @@ def rasterise(
     resolution_m: float = DEFAULT_RESOLUTION_M,
     margin_m: float = DEFAULT_MARGIN_M,
     max_mb: float = DEFAULT_MAX_RASTER_MB,
+    coverage: np.ndarray | None = None,
 ) -> Floor:
     """Draw the maze: tape along every edge, the end zone, by exact area coverage.
 
@@ -261,14 +278,16 @@ def rasterise(
     corners and junctions are filled and a dead end's tape ends half a width beyond its
     point. Where rectangles overlap a pixel the larger coverage counts (exact but at the
     inner corners of junctions, a few pixels). A raster over ``max_mb`` is refused with the
-    figure (ParamsError) before anything is allocated.
+    figure (ParamsError) before anything is allocated. ``coverage``: a zeroed uint8 array
+    of :func:`raster_size` to draw into (see :func:`sensor_floor`).
     """
     check_raster_budget(maze, resolution_m, max_mb)
     if maze.image is not None:
         return _image_floor(maze, resolution_m)
     x_min, y_min, x_max, y_max = maze.bounds_m(margin_m)
     rows, cols = raster_size(maze, resolution_m, margin_m)
-    coverage = np.zeros((rows, cols), dtype=np.uint8)
+    if coverage is None:
+        coverage = np.zeros((rows, cols), dtype=np.uint8)
     floor = Floor(
         coverage, x_min, y_max, resolution_m, maze.floor_reflectance, maze.tape_reflectance
     )
@@ -458,3 +477,50 @@ def _image_floor(maze: Maze, resolution_m: float) -> Floor:
     if imp is None or not imp.any:
         return floor
     return _with_seen_defects(floor, imp)
+
+
+@dataclass(frozen=True)
+class SensorFloor(Floor):
+    """A floor for the sensors only: its blurred view, computed where its coverage was.
+
+    ``blurred(sigma_m)`` gives :attr:`seen`; the coverage is all zeros (the raster it held
+    was consumed by the blur): the geometry (shape, extent, transforms) is all that is
+    left to read. Made by :func:`sensor_floor`.
+    """
+
+    seen: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros((0, 0)), repr=False)
+    sigma_m: float = 0.0
+
+    def blurred(self, sigma_m: float) -> np.ndarray:
+        if sigma_m != self.sigma_m:
+            raise ParamsError(f"this floor was blurred for sigma {self.sigma_m} m, not {sigma_m}")
+        return self.seen
+
+
+def sensor_floor(
+    maze: Maze,
+    sigma_m: float,
+    resolution_m: float = DEFAULT_RESOLUTION_M,
+    margin_m: float = DEFAULT_MARGIN_M,
+    max_mb: float = DEFAULT_MAX_RASTER_MB,
+) -> SensorFloor:
+    """``rasterise(maze).blurred(sigma_m)`` bit for bit, in the memory of the blur alone.
+
+    The coverage (1 byte a pixel) is drawn into the first quarter of the float32 result's
+    own buffer, then blurred strip by strip from the bottom up: the strip starting at
+    row s writes the bytes of coverage rows 4s.., and every strip still to come (above
+    it) reads rows before s + pad <= 4s. The full coverage and the full blur never exist
+    side by side (a 24x24 maze: 56 MB less at the peak). A graph maze only (an image
+    track's coverage is resampled into an array of its own).
+    """
+    if maze.image is not None:
+        raise ParamsError(f"{maze.source}: an image track has no sensor-only floor")
+    check_raster_budget(maze, resolution_m, max_mb)
+    rows, cols = raster_size(maze, resolution_m, margin_m)
+    out = np.zeros((rows, cols), dtype=np.float32)
+    coverage = out.reshape(-1).view(np.uint8)[: rows * cols].reshape(rows, cols)
+    floor = rasterise(maze, resolution_m, margin_m, max_mb, coverage=coverage)
+    floor._blur_into(out, sigma_m, range(0, rows, floor._strip(sigma_m))[::-1])
+    zeros = np.broadcast_to(np.uint8(0), (rows, cols))
+    fields = {f.name: getattr(floor, f.name) for f in dataclasses.fields(Floor)}
+    return SensorFloor(**{**fields, "coverage": zeros}, seen=out, sigma_m=sigma_m)
