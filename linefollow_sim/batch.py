@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import importlib
 import itertools
 import json
 import math
@@ -265,26 +266,35 @@ def expand_mazes(paths: list[Path]) -> list[Path]:
 
 
 class FloorCache:
-    """A worker's floors, one per maze (the raster and its blur are the costly part of a
-    short run's start): built on first use, kept for the jobs that follow."""
+    """A worker's floors, one per maze, each with its sensors' blur (the raster and the
+    blur are the costly part of a short run's start, and the same for every job on the
+    maze): built on first use, kept for the jobs that follow, the oldest let go beyond
+    ``size`` floors or ``max_mb`` of them (a large maze's blur is 4 bytes a pixel)."""
 
-    def __init__(self, size: int = 4) -> None:
+    def __init__(self, size: int = 16, max_mb: float = 600.0) -> None:
         self.size = size
+        self.max_mb = max_mb
         self._floors: dict[tuple[str, float], Any] = {}
 
     def floor(self, spec: Any) -> Any:
-        from linefollow_sim.track.raster import rasterise
+        from linefollow_sim.track.raster import kept, rasterise
 
         key = (json.dumps(spec.maze.data, sort_keys=True), spec.sim.raster_resolution_m)
-        floor = self._floors.get(key)
+        floor = self._floors.pop(key, None)
         if floor is None:
-            if len(self._floors) >= self.size:
-                self._floors.pop(next(iter(self._floors)))
-            floor = rasterise(
-                spec.maze, spec.sim.raster_resolution_m, max_mb=spec.sim.max_raster_mb
+            floor = kept(
+                rasterise(spec.maze, spec.sim.raster_resolution_m, max_mb=spec.sim.max_raster_mb)
             )
-            self._floors[key] = floor
+        need_mb = floor.coverage.nbytes * 5 / 1e6  # with the float32 blur its run makes
+        while self._floors and (
+            len(self._floors) >= self.size or self.held_mb() + need_mb > self.max_mb
+        ):
+            self._floors.pop(next(iter(self._floors)))
+        self._floors[key] = floor  # the most recently used last
         return floor
+
+    def held_mb(self) -> float:
+        return sum(f.nbytes for f in self._floors.values()) / 1e6
 
 
 _WORKER_FLOORS: FloorCache | None = None  # this worker process's floors (see FloorCache)
@@ -355,7 +365,8 @@ def run_job(
     return row
 
 
-def _write_row(out: Path, row: dict[str, Any]) -> None:
+def _write_row(out: Path, row: dict[str, Any]) -> dict[str, Any]:
+    """Write a finished job's files; returns its row as DIR/runs/<job>.json reads back."""
     from linefollow_sim.evaluation.report import write_json
 
     report = row.pop("report", None)
@@ -370,6 +381,7 @@ def _write_row(out: Path, row: dict[str, Any]) -> None:
         (out / "html").mkdir(parents=True, exist_ok=True)
         (out / "html" / f"{row['job']}.html").write_bytes(page)
     write_json(out / "runs" / f"{row['job']}.json", row)
+    return json.loads(json.dumps(row, allow_nan=False))  # tuples as lists, as in the file
 
 
 def _done_rows(runs_dir: Path) -> dict[str, dict[str, Any]]:
@@ -417,12 +429,15 @@ def run_batch(
 
     by_id = {j.ident: j for j in todo}
 
+    # Every row as its file holds it (the summaries are built from these, not re-read).
+    rows_by_id = dict(done)
+
     def finished(row: dict[str, Any]) -> None:
         try:
-            _write_row(out, row)
+            rows_by_id[row["job"]] = _write_row(out, row)
         except (ValueError, TypeError) as exc:  # not strict JSON (NaN): an error row
             row = _crash_row(by_id[row["job"]], f"the run's row or report is not JSON: {exc}")
-            _write_row(out, row)
+            rows_by_id[row["job"]] = _write_row(out, row)
         bar(row)
 
     try:
@@ -431,7 +446,9 @@ def run_batch(
         else:
             _run_pool(todo, workers, finished, (keep_reports, keep_pngs, keep_html))
     finally:
-        rows_by_id = _done_rows(runs_dir)
+        if any(j.ident not in rows_by_id for j in jobs):  # interrupted: what the folder has
+            for ident, row in _done_rows(runs_dir).items():
+                rows_by_id.setdefault(ident, row)
         rows = [rows_by_id[j.ident] for j in jobs if j.ident in rows_by_id]
         write_summaries(out, rows)
     return rows
@@ -467,6 +484,10 @@ def _run_pool(
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
     from concurrent.futures.process import BrokenProcessPool
 
+    # The run's modules imported here once: workers forked from this process start with
+    # them (0.2 CPU-s each, and their pages shared), where fork is the start method.
+    for name in ("linefollow_sim.sim.loop", "linefollow_sim.evaluation.report"):
+        importlib.import_module(name)
     pending = list(jobs)
     suspects: list[Job] = []
     while pending or suspects:

@@ -524,3 +524,32 @@ def sensor_floor(
     zeros = np.broadcast_to(np.uint8(0), (rows, cols))
     fields = {f.name: getattr(floor, f.name) for f in dataclasses.fields(Floor)}
     return SensorFloor(**{**fields, "coverage": zeros}, seen=out, sigma_m=sigma_m)
+
+
+@dataclass(frozen=True)
+class KeptFloor(Floor):
+    """A floor that keeps each blur it makes (read-only), for every run that follows on
+    it: a batch worker's floors (the raster and its blur are the same for every job on
+    a maze)."""
+
+    blurs: dict[float, np.ndarray] = dataclasses.field(
+        default_factory=dict, repr=False, compare=False
+    )
+
+    def blurred(self, sigma_m: float) -> np.ndarray:
+        seen = self.blurs.get(sigma_m)
+        if seen is None:
+            seen = super().blurred(sigma_m)
+            seen.flags.writeable = False  # shared by every run on this floor
+            self.blurs[sigma_m] = seen
+        return seen
+
+    @property
+    def nbytes(self) -> int:
+        """The memory it holds: its coverage and its blurs."""
+        return int(self.coverage.nbytes + sum(b.nbytes for b in self.blurs.values()))
+
+
+def kept(floor: Floor) -> KeptFloor:
+    """``floor`` as a :class:`KeptFloor` (the same arrays)."""
+    return KeptFloor(**{f.name: getattr(floor, f.name) for f in dataclasses.fields(Floor)})
