@@ -18,7 +18,12 @@ from __future__ import annotations
 from importlib import import_module
 from typing import Any
 
+from linefollow_sim import controller_build as _controller_build
+
 __version__ = "0.2.0"
+
+# The controller's compiled build or its source (see linefollow_sim.controller_build).
+_controller_build.install()
 
 _API = {
     "load_maze": "linefollow_sim.track.formats",

@@ -1,14 +1,23 @@
 """Benchmarks: figures printed, never asserted in tests (machines here are shared and noisy).
 
-    python scripts/bench.py [--only process,loop,batch,scaling,validate,curves,patches] [--quick]
+    python scripts/bench.py [--only startup,process,loop,instructions,wall,batch,scaling,
+                             validate,curves,patches] [--quick] [--repeat N]
 
-- ``process``: whole-process real-time factor (simulated s per wall s of ``linefollow-sim
-  run MAZE --no-png``, interpreter start-up included) and peak RSS, on ``paper_fig2.toml``,
-  a generated 8x8 maze with loops and a generated 24x24 maze, with each tick core.
+- ``startup``: the interpreter alone, then each import a run makes (``python -X
+  importtime``, cumulative, in a fresh interpreter), and a whole run's time to its first
+  tick.
+- ``process``: whole-process real-time factor (simulated s per wall s of ``python -m
+  linefollow_sim run MAZE --no-png``, interpreter start-up and exit included; also per
+  CPU second, which other jobs on the machine disturb less) and peak RSS, on
+  ``paper_fig2.toml``, a generated 8x8 maze with loops and a generated 24x24 maze, with
+  each tick core.
 - ``loop``: in-loop cost per 2 ms control tick (the run's own wall time, floor prebuilt),
   each tick core.
-- ``batch``: ``batch`` throughput over the bundled mazes (robot-seconds per wall second)
-  with 1 and 2 workers.
+- ``instructions``: instructions per control tick in the loop, counted by valgrind
+  (cachegrind, no cache model: load-independent), the difference of a long and a short
+  run (so start-up cancels); skipped, and said so, without valgrind.
+- ``batch``: ``batch`` throughput over the bundled mazes (robot-seconds per wall second,
+  and per CPU second of the workers and the parent) with 1 and 2 workers.
 - ``scaling``: mapping runs on generated mazes of about 10, 30, 100 and 300 junctions, each
   in a fresh process: wall time, steps per second, peak memory (max RSS), raster size.
 - ``validate``: loading and validating a generated 60x60 maze file.
@@ -25,6 +34,8 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -35,13 +46,39 @@ ROOT = Path(__file__).resolve().parent.parent
 SIZES = {10: (5, 5, 0.3), 30: (8, 8, 0.3), 100: (14, 14, 0.35), 300: (24, 24, 0.35)}
 CORE_ENV = "LINEFOLLOW_SIM_TICK_CORE"
 
-# A whole `linefollow-sim run`, in this interpreter, reporting its own peak memory.
-_RUN_CHILD = r"""
-import json, resource, sys
-from linefollow_sim.cli import main
-code = main(sys.argv[1:])
-sys.stderr.write("\nBENCH " + json.dumps({"code": code,
-    "max_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}) + "\n")
+# The modules whose import time `startup` shows (cumulative, as -X importtime counts).
+STARTUP_MODULES = (
+    "numpy",
+    "pymunk",
+    "cv2",
+    "networkx",
+    "linefollow_sim.cli",
+    "linefollow_sim.sim.loop",
+    "linefollow_sim.evaluation.report",
+)
+# A run cut short after its first tick: start-up (imports, maze, floor, world) alone.
+_FIRST_TICK = r"""
+import sys, time
+t0 = time.perf_counter()
+from linefollow_sim.track import load_maze
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import RunSpec, SimParams
+t1 = time.perf_counter()
+r = simulate(RunSpec(load_maze(sys.argv[1]), sim=SimParams(max_time_s=0.01)))
+t2 = time.perf_counter()
+print(f"{t1 - t0:.4f} {t2 - t1:.4f}")
+"""
+# The loop for valgrind: the floor built, then a run of argv[2] simulated seconds.
+_LOOP_CHILD = r"""
+import sys
+from linefollow_sim.track import load_maze
+from linefollow_sim.track.raster import rasterise
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import RunSpec, SimParams
+maze = load_maze(sys.argv[1])
+floor = rasterise(maze)
+r = simulate(RunSpec(maze, sim=SimParams(max_time_s=float(sys.argv[2]))), floor=floor)
+print("TICKS", r.steps // 2)
 """
 
 _SCALING_CHILD = r"""
@@ -79,32 +116,73 @@ def _generated(tmp: Path, cols: int, rows: int, loops: float) -> Path:
     return path
 
 
-def _whole_run(maze: Path, core: str, out: Path) -> tuple[float, float, float]:
-    """(wall s, simulated s, peak RSS MB) of one ``linefollow-sim run --no-png`` process."""
+def _measured(
+    argv: list[str], env: dict[str, str] | None = None
+) -> tuple[float, float, float, str]:
+    """(wall s, CPU s, peak RSS MiB, stdout+stderr) of one child process, from its own
+    resource usage (os.wait4: that child's, not every child's so far)."""
+    with tempfile.TemporaryFile("w+") as out:
+        t0 = time.perf_counter()
+        proc = subprocess.Popen(argv, stdout=out, stderr=subprocess.STDOUT, env=env)
+        _, status, usage = os.wait4(proc.pid, 0)
+        wall = time.perf_counter() - t0
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        out.seek(0)
+        text = out.read()
+    if proc.returncode not in (0, 1):
+        raise SystemExit(f"bench: {' '.join(argv)} failed:\n{text}")
+    return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024, text
+
+
+def _whole_run(maze: Path, core: str, out: Path) -> tuple[float, float, float, float]:
+    """(wall s, CPU s, simulated s, peak RSS MiB) of one ``python -m linefollow_sim run
+    --no-png`` process (as the script runs: its fast exit included)."""
     env = dict(os.environ, **{CORE_ENV: core})
-    t0 = time.perf_counter()
-    proc = subprocess.run(
-        [sys.executable, "-c", _RUN_CHILD, "run", str(maze), "--no-png", "--out", str(out)],
-        capture_output=True,
-        text=True,
-        env=env,
-    )
-    wall = time.perf_counter() - t0
-    line = [ln for ln in proc.stderr.splitlines() if ln.startswith("BENCH ")]
-    if not line:
-        raise SystemExit(f"bench: the run of {maze} failed:\n{proc.stderr}")
-    info = json.loads(line[-1][6:])
+    argv = [sys.executable, "-m", "linefollow_sim", "run", str(maze), "--no-png", "--quiet"]
+    wall, cpu, rss, _ = _measured(argv + ["--out", str(out)], env)
     report = json.loads((out / "report.json").read_text())
     if report["status"] != "ok":
         raise SystemExit(f"bench: {maze} ended {report['status']}: {report['reason']}")
-    return wall, float(report["sim_time_s"]), float(info["max_rss_mb"])
+    return wall, cpu, float(report["sim_time_s"]), rss
+
+
+def bench_startup(repeat: int) -> None:
+    print("== start-up: the interpreter, each import a run makes (cumulative ms), first tick ==")
+    code = "import " + ", ".join(STARTUP_MODULES)
+    best: dict[str, float] = {}
+    bare = min(_measured([sys.executable, "-c", "pass"])[1] for _ in range(repeat))
+    for _ in range(repeat):
+        proc = subprocess.run(
+            [sys.executable, "-X", "importtime", "-c", code], capture_output=True, text=True
+        )
+        for line in proc.stderr.splitlines():
+            parts = [s.strip() for s in line.split("|")]
+            if len(parts) == 3 and parts[2] in STARTUP_MODULES:
+                ms = int(parts[1]) / 1000
+                best[parts[2]] = min(best.get(parts[2], ms), ms)
+    print(f"{'python -c pass (CPU)':<40} {bare * 1000:>8.1f}")
+    for name in STARTUP_MODULES:  # each counted where it is first imported
+        print(f"{'import ' + name:<40} {best.get(name, 0.0):>8.1f}")
+    for maze in ("paper_fig2.toml", "corners.toml"):
+        runs = []
+        for _ in range(repeat):
+            _, cpu, _, text = _measured(
+                [sys.executable, "-c", _FIRST_TICK, str(ROOT / "mazes" / maze)]
+            )
+            imports, first = (float(v) for v in text.split()[-2:])
+            runs.append((cpu, imports, first))
+        cpu, imports, first = min(runs)
+        print(
+            f"{maze + ' to its first tick':<40} {cpu * 1000:>8.1f} CPU ms (imports "
+            f"{imports * 1000:.0f} ms, maze + floor + world + firmware {first * 1000:.0f} ms)"
+        )
 
 
 def bench_process(repeat: int, quick: bool) -> None:
     print("== whole process: `linefollow-sim run MAZE --no-png` (start-up included) ==")
     print(
         f"{'maze':<28} {'core':<9} {'simulated s':>11} {'wall s':>7} {'x real time':>11} "
-        f"{'peak RSS MB':>11}"
+        f"{'CPU s':>6} {'x per CPU s':>11} {'peak RSS MiB':>12}"
     )
     with tempfile.TemporaryDirectory() as tmp_s:
         tmp = Path(tmp_s)
@@ -117,11 +195,11 @@ def bench_process(repeat: int, quick: bool) -> None:
         for name, maze in cases:
             for core in _cores():
                 runs = [_whole_run(maze, core, tmp / "out") for _ in range(repeat)]
-                wall = min(r[0] for r in runs)
-                sim_s, rss = runs[0][1], min(r[2] for r in runs)
+                wall, cpu = min(r[0] for r in runs), min(r[1] for r in runs)
+                sim_s, rss = runs[0][2], min(r[3] for r in runs)
                 print(
                     f"{name:<28} {core:<9} {sim_s:>11.1f} {wall:>7.2f} {sim_s / wall:>10.0f}x "
-                    f"{rss:>11.0f}",
+                    f"{cpu:>6.2f} {sim_s / cpu:>10.0f}x {rss:>12.0f}",
                     flush=True,
                 )
 
@@ -158,6 +236,37 @@ def bench_loop(repeat: int) -> None:
                 flush=True,
             )
         os.environ.pop(CORE_ENV, None)
+
+
+def bench_instructions() -> None:
+    """Instructions per control tick, valgrind's count: (long run - short run) / ticks."""
+    print("== instructions per 2 ms control tick (valgrind cachegrind, floor prebuilt) ==")
+    if shutil.which("valgrind") is None:
+        print("valgrind not found (apt-get install valgrind): skipped")
+        return
+    print(f"{'run':<30} {'core':<9} {'ticks':>7} {'instructions per tick':>22}")
+    for name, maze in (
+        ("paper_fig2.toml, pid", ROOT / "mazes" / "paper_fig2.toml"),
+        ("corners.toml, pid", ROOT / "mazes" / "corners.toml"),
+    ):
+        for core in _cores():
+            counts = []
+            for sim_s in (1.0, 5.0):
+                argv = ["valgrind", "--tool=cachegrind", "--cache-sim=no"]
+                argv += ["--cachegrind-out-file=/dev/null", sys.executable, "-c", _LOOP_CHILD]
+                proc = subprocess.run(
+                    argv + [str(maze), str(sim_s)],
+                    capture_output=True,
+                    text=True,
+                    env=dict(os.environ, **{CORE_ENV: core}),
+                )
+                refs = [ln for ln in proc.stderr.splitlines() if "I refs:" in ln]
+                ticks = [ln for ln in proc.stdout.splitlines() if ln.startswith("TICKS ")]
+                if not refs or not ticks:
+                    raise SystemExit(f"bench: valgrind failed:\n{proc.stderr[-2000:]}")
+                counts.append((int(refs[-1].split()[-1].replace(",", "")), int(ticks[-1][6:])))
+            (i1, t1), (i2, t2) = counts
+            print(f"{name:<30} {core:<9} {t2 - t1:>7} {(i2 - i1) / (t2 - t1):>22,.0f}", flush=True)
 
 
 def bench_wall(repeat: int) -> None:
@@ -209,18 +318,30 @@ def bench_batch(seeds: int) -> None:
     rates = {}
     for workers in (1, 2):
         with tempfile.TemporaryDirectory() as tmp:
+            c0 = _cpu_s()
             t0 = time.perf_counter()
             rows = batch.run_batch(jobs, Path(tmp), workers=workers, progress=False)
             wall = time.perf_counter() - t0
+            cpu = _cpu_s() - c0  # the parent's and its (reaped) workers'
         robot_s = sum(float(r.get("sim_time_s") or 0) for r in rows)
         rates[workers] = robot_s / wall
         ok = sum(r.get("status") == "ok" for r in rows)
         print(
             f"{workers} worker(s): {len(rows)} runs ({ok} ok), {robot_s:.0f} robot-s in "
-            f"{wall:.1f} s -> {rates[workers]:.0f} robot-seconds per wall second",
+            f"{wall:.1f} s -> {rates[workers]:.0f} robot-seconds per wall second; "
+            f"{cpu:.1f} CPU s -> {robot_s / cpu:.0f} per CPU second",
             flush=True,
         )
     print(f"2 workers / 1 worker: {rates[2] / rates[1]:.2f}x")
+
+
+def _cpu_s() -> float:
+    """CPU seconds of this process and its waited-for children so far."""
+    me, kids = (
+        resource.getrusage(resource.RUSAGE_SELF),
+        resource.getrusage(resource.RUSAGE_CHILDREN),
+    )
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
 
 
 def bench_scaling(quick: bool) -> None:
@@ -333,16 +454,23 @@ def bench_patches(repeat: int) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--only", default="process,loop,wall,batch,scaling,validate,curves,patches")
+    ap.add_argument(
+        "--only",
+        default="startup,process,loop,instructions,wall,batch,scaling,validate,curves,patches",
+    )
     ap.add_argument("--quick", action="store_true", help="one repeat, small mazes only")
     ap.add_argument("--repeat", type=int, default=3, help="runs per figure (the best is shown)")
     args = ap.parse_args()
     repeat = 1 if args.quick else args.repeat
     parts = args.only.split(",")
+    if "startup" in parts:
+        bench_startup(repeat)
     if "process" in parts:
         bench_process(repeat, args.quick)
     if "loop" in parts:
         bench_loop(repeat)
+    if "instructions" in parts:
+        bench_instructions()
     if "wall" in parts:
         bench_wall(repeat)
     if "batch" in parts:

@@ -43,7 +43,7 @@ def _report(spec: RunSpec, core: str, monkeypatch) -> dict:
     result = simulate(spec)
     assert result.tick_core == core
     report = build_report(result)
-    assert report.pop("generator").endswith(f"({core} tick core)")
+    assert f"({core} tick core, " in report.pop("generator")
     report.pop("wall_time_s")
     return json.loads(json.dumps(report))
 

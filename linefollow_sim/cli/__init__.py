@@ -33,13 +33,14 @@ COMMANDS = {
 
 
 def _version() -> str:
+    from linefollow_sim.controller_build import controller_build
     from linefollow_sim.robot.world import chosen_tick_core
 
     try:
         core = chosen_tick_core()
     except InputError as exc:
         core = f"unusable: {exc}"
-    return f"linefollow-sim {__version__} ({core} tick core)"
+    return f"linefollow-sim {__version__} ({core} tick core, {controller_build()} controller)"
 
 
 class _VersionAction(argparse.Action):

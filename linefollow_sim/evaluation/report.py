@@ -3,7 +3,8 @@
 Schema ``schema_version`` 2 (fields are only ever added within a version); docs/report.md
 lists every field. In short:
 
-- ``schema_version``, ``generator`` (package, version, and which tick core ran)
+- ``schema_version``, ``generator`` (package, version, which tick core and which build of
+  the controller ran)
 - ``spec``: the run's full :class:`RunSpec` (``linefollow-sim rerun`` rebuilds it)
 - ``maze``, ``maze_file``, ``seed``, ``algorithm`` (the firmware, or the built-in's
   navigator), ``follower`` (built-in only)
@@ -29,6 +30,7 @@ import numpy as np
 
 from linefollow_sim import __version__
 from linefollow_sim.controller.distance import ESTIMATORS, DistanceCalibration, estimate_m
+from linefollow_sim.controller_build import controller_build
 from linefollow_sim.evaluation.grading import GradingParams, grade_junctions, segment_truth
 from linefollow_sim.evaluation.map_grading import grade_map, map_in_maze_frame
 from linefollow_sim.evaluation.records import FirmwareRecord
@@ -163,7 +165,10 @@ def build_report(result: RunResult) -> dict[str, Any]:
     mission = spec.firmware.mission_params() if builtin else None
     report: dict[str, Any] = {
         "schema_version": SCHEMA_VERSION,
-        "generator": f"linefollow-sim {__version__} ({result.tick_core} tick core)",
+        "generator": (
+            f"linefollow-sim {__version__} ({result.tick_core} tick core, "
+            f"{controller_build()} controller)"
+        ),
         "maze": maze.name,
         "maze_file": maze.source,
         "seed": spec.seed,

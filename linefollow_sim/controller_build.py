@@ -1,0 +1,83 @@
+"""Which build of the controller's hot modules runs: compiled or plain Python.
+
+``pip install`` compiles :data:`COMPILED_MODULES` with mypyc where mypy and a C compiler
+work (setup.py; as the tick core, optional: without them the package installs and runs
+the source). The source is the reference and stays plain Python for MicroPython; both
+builds give bit-identical reports (tests/test_controller_build.py).
+
+The plain source runs instead where ``LFS_PURE_CONTROLLER=1``, and where a module's
+source is newer than its compiled build (an editable install edited since it was built:
+the edit runs, not the stale build; reinstall to compile it again).
+``linefollow-sim --version`` and the report's ``generator`` say which ran.
+"""
+
+from __future__ import annotations
+
+import importlib.abc
+import importlib.machinery
+import importlib.util
+import os
+import sys
+from collections.abc import Sequence
+from importlib.machinery import ModuleSpec
+from pathlib import Path
+from types import ModuleType
+
+#: Built with mypyc at install (setup.py reads this list): the per-tick work outside the
+#: mission's phases (the line sensor, odometry, the slew limit and wheel speeds).
+COMPILED_MODULES = (
+    "linefollow_sim.controller.line_sensor",
+    "linefollow_sim.controller.odometry",
+    "linefollow_sim.controller.mission.motion",
+)
+PURE_ENV = "LFS_PURE_CONTROLLER"
+_ROOT = Path(__file__).resolve().parent.parent
+
+
+def _source(name: str) -> Path:
+    return _ROOT.joinpath(*name.split(".")).with_suffix(".py")
+
+
+def _built(name: str) -> Path | None:
+    """The module's compiled extension beside its source, if there is one."""
+    src = _source(name)
+    for suffix in importlib.machinery.EXTENSION_SUFFIXES:
+        path = src.with_suffix(suffix)
+        if path.exists():
+            return path
+    return None
+
+
+def _stale(name: str) -> bool:
+    built = _built(name)
+    return built is not None and _source(name).stat().st_mtime > built.stat().st_mtime
+
+
+class _SourceFirst(importlib.abc.MetaPathFinder):
+    """Loads a compiled module's ``.py`` instead of its build, where asked or stale."""
+
+    def find_spec(
+        self, fullname: str, path: Sequence[str] | None, target: ModuleType | None = None
+    ) -> ModuleSpec | None:
+        if fullname not in COMPILED_MODULES:
+            return None
+        if os.environ.get(PURE_ENV) != "1" and not _stale(fullname):
+            return None  # the normal search: the build where there is one
+        return importlib.util.spec_from_file_location(fullname, _source(fullname))
+
+
+def install() -> None:
+    """Put the chooser first on the import path (once; called by ``linefollow_sim``)."""
+    if not any(isinstance(f, _SourceFirst) for f in sys.meta_path):
+        sys.meta_path.insert(0, _SourceFirst())
+
+
+def controller_build() -> str:
+    """``compiled`` when every compiled module runs from its build, else ``python``."""
+    import importlib
+
+    for name in COMPILED_MODULES:
+        origin = getattr(importlib.import_module(name).__spec__, "origin", "") or ""
+        if not origin.endswith(tuple(importlib.machinery.EXTENSION_SUFFIXES)):
+            return "python"
+    return "compiled"

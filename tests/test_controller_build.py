@@ -1,0 +1,88 @@
+"""The controller's compiled build (mypyc, at install) against its plain source: the same
+reports bit for bit, the build named, the source chosen by LFS_PURE_CONTROLLER=1 or
+where it is newer than its build."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from linefollow_sim import controller_build
+from linefollow_sim.controller_build import COMPILED_MODULES, PURE_ENV
+
+ROOT = Path(__file__).resolve().parent.parent
+
+_CHILD = r"""
+import json, sys
+from linefollow_sim.controller_build import controller_build
+from linefollow_sim.evaluation.report import build_report
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import FirmwareSpec, RunSpec
+from linefollow_sim.controller.mission import MissionParams
+from linefollow_sim.track import load_maze
+maze = load_maze(sys.argv[1])
+params = MissionParams(follower=sys.argv[2], algorithm=sys.argv[3])
+report = build_report(simulate(RunSpec(maze, seed=2, firmware=FirmwareSpec(params=params))))
+report.pop("wall_time_s")
+print(json.dumps({"build": controller_build(), "report": report}))
+"""
+
+
+def _run(pure: bool, maze: str, follower: str, algorithm: str) -> dict:
+    env = {k: v for k, v in os.environ.items() if k != PURE_ENV}
+    if pure:
+        env[PURE_ENV] = "1"
+    proc = subprocess.run(
+        [sys.executable, "-c", _CHILD, str(ROOT / "mazes" / maze), follower, algorithm],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+        check=True,
+    )
+    return json.loads(proc.stdout.splitlines()[-1])
+
+
+def test_this_install_runs_the_compiled_build() -> None:
+    # pip install -e '.[test]' builds it here (mypy and gcc are had): not built is a failure.
+    if os.environ.get(PURE_ENV) == "1":
+        pytest.fail(f"{PURE_ENV}=1 is set: this test checks the compiled build")
+    assert controller_build.controller_build() == "compiled"
+
+
+@pytest.mark.parametrize(
+    ("maze", "follower", "algorithm"),
+    [("paper_fig2.toml", "pid", "mapping"), ("tree_deep.toml", "bangbang", "preference")],
+)
+def test_the_compiled_and_the_source_controller_report_the_same(
+    maze: str, follower: str, algorithm: str
+) -> None:
+    compiled, pure = _run(False, maze, follower, algorithm), _run(True, maze, follower, algorithm)
+    assert (compiled["build"], pure["build"]) == ("compiled", "python")
+    a, b = compiled["report"], pure["report"]
+    assert a.pop("generator").endswith("compiled controller)")
+    assert b.pop("generator").endswith("python controller)")
+    assert a["status"] == "ok"
+    assert a == b
+
+
+def test_a_source_newer_than_its_build_runs_instead(tmp_path: Path, monkeypatch) -> None:  # noqa: ANN001
+    name = COMPILED_MODULES[0]
+    src = tmp_path.joinpath(*name.split(".")).with_suffix(".py")
+    src.parent.mkdir(parents=True)
+    built = src.with_suffix(controller_build.importlib.machinery.EXTENSION_SUFFIXES[0])
+    built.write_bytes(b"")
+    src.write_text("")
+    monkeypatch.setattr(controller_build, "_ROOT", tmp_path)
+    os.utime(built, (1_000_000, 1_000_000))
+    assert controller_build._stale(name)
+    spec = controller_build._SourceFirst().find_spec(name, None)
+    assert spec is not None and spec.origin == str(src)
+    os.utime(built, None)  # built after the edit: the build runs
+    os.utime(src, (1_000_000, 1_000_000))
+    assert controller_build._SourceFirst().find_spec(name, None) is None
