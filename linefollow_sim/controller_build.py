@@ -24,7 +24,9 @@ from pathlib import Path
 from types import ModuleType
 
 #: Built with mypyc at install (setup.py reads this list): the per-tick work outside the
-#: mission's phases (the line sensor, odometry, the slew limit and wheel speeds).
+#: mission's phases (the line sensor, odometry, the slew limit and wheel speeds). Not
+#: follow.py: mypyc makes a class attribute (its Params' ``FIELDS``) an instance slot,
+#: unreadable through the class, unless declared ClassVar (typing: not on MicroPython).
 COMPILED_MODULES = (
     "linefollow_sim.controller.line_sensor",
     "linefollow_sim.controller.odometry",
@@ -70,6 +72,11 @@ def install() -> None:
     """Put the chooser first on the import path (once; called by ``linefollow_sim``)."""
     if not any(isinstance(f, _SourceFirst) for f in sys.meta_path):
         sys.meta_path.insert(0, _SourceFirst())
+
+
+def stale_modules() -> list[str]:
+    """The compiled modules whose source was edited after their build."""
+    return [name for name in COMPILED_MODULES if _stale(name)]
 
 
 def controller_build() -> str:

@@ -52,6 +52,8 @@ def test_this_install_runs_the_compiled_build() -> None:
     # pip install -e '.[test]' builds it here (mypy and gcc are had): not built is a failure.
     if os.environ.get(PURE_ENV) == "1":
         pytest.fail(f"{PURE_ENV}=1 is set: this test checks the compiled build")
+    stale = controller_build.stale_modules()
+    assert not stale, f"edited since the build (pip install -e . builds them again): {stale}"
     assert controller_build.controller_build() == "compiled"
 
 
@@ -79,6 +81,7 @@ def test_a_source_newer_than_its_build_runs_instead(tmp_path: Path, monkeypatch)
     built.write_bytes(b"")
     src.write_text("")
     monkeypatch.setattr(controller_build, "_ROOT", tmp_path)
+    monkeypatch.delenv(PURE_ENV, raising=False)
     os.utime(built, (1_000_000, 1_000_000))
     assert controller_build._stale(name)
     spec = controller_build._SourceFirst().find_spec(name, None)
@@ -86,3 +89,40 @@ def test_a_source_newer_than_its_build_runs_instead(tmp_path: Path, monkeypatch)
     os.utime(built, None)  # built after the edit: the build runs
     os.utime(src, (1_000_000, 1_000_000))
     assert controller_build._SourceFirst().find_spec(name, None) is None
+
+
+# Class attributes the controller reads through its instances only (self.SKIP_M): in the
+# build an instance default, unreadable through the class. Any other must read the same.
+INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M")}
+
+
+def test_the_builds_classes_read_as_the_sources_do() -> None:
+    """mypyc turns a class attribute into an instance slot unless it is declared ClassVar:
+    every class attribute of a compiled module must read the same through its class (or,
+    for :data:`INSTANCE_DEFAULTS`, through an instance)."""
+    import importlib
+    import importlib.util
+    import inspect
+
+    for name in COMPILED_MODULES:
+        built = importlib.import_module(name)
+        spec = importlib.util.spec_from_file_location("_source_of_" + name, _source(name))
+        assert spec is not None and spec.loader is not None
+        source = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(source)
+        for cls_name, cls in vars(source).items():
+            if not inspect.isclass(cls) or cls.__module__ != source.__name__:
+                continue
+            for attr, value in vars(cls).items():
+                if attr.startswith("__") or callable(value) or isinstance(value, property):
+                    continue
+                if (cls_name, attr) in INSTANCE_DEFAULTS:
+                    continue
+                assert getattr(getattr(built, cls_name), attr) == value, (name, cls_name, attr)
+    from linefollow_sim.controller.mission.motion import LineAxis
+
+    assert LineAxis(0.1, 0.04).SKIP_M == 0.01
+
+
+def _source(name: str) -> Path:
+    return ROOT.joinpath(*name.split(".")).with_suffix(".py")
