@@ -260,7 +260,9 @@ def bench_instructions() -> None:
                     text=True,
                     env=dict(os.environ, **{CORE_ENV: core}),
                 )
-                refs = [ln for ln in proc.stderr.splitlines() if "I refs:" in ln]
+                refs = [
+                    ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln
+                ]
                 ticks = [ln for ln in proc.stdout.splitlines() if ln.startswith("TICKS ")]
                 if not refs or not ticks:
                     raise SystemExit(f"bench: valgrind failed:\n{proc.stderr[-2000:]}")
@@ -452,6 +454,24 @@ def bench_patches(repeat: int) -> None:
     )
 
 
+def _header() -> str:
+    """What was measured: the package, its builds, the commit (and whether it is clean)."""
+    from linefollow_sim import __version__
+    from linefollow_sim.controller_build import controller_build
+
+    git = ["git", "-C", str(ROOT)]
+    rev = subprocess.run(git + ["rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    dirty = subprocess.run(git + ["status", "--porcelain", "-uno"], capture_output=True, text=True)
+    commit = rev.stdout.strip() or "unknown"
+    if dirty.stdout.strip():
+        commit += " with uncommitted changes"
+    return (
+        f"linefollow-sim {__version__}, commit {commit}; {controller_build()} controller; "
+        f"tick cores: {', '.join(_cores())}; {os.cpu_count()} CPUs, load average "
+        f"{os.getloadavg()[0]:.1f}"
+    )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
@@ -463,6 +483,7 @@ def main() -> None:
     args = ap.parse_args()
     repeat = 1 if args.quick else args.repeat
     parts = args.only.split(",")
+    print(_header(), flush=True)
     if "startup" in parts:
         bench_startup(repeat)
     if "process" in parts:
