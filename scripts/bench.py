@@ -163,6 +163,14 @@ def bench_startup(repeat: int) -> None:
     print(f"{'python -c pass (CPU)':<40} {bare * 1000:>8.1f}")
     for name in STARTUP_MODULES:  # each counted where it is first imported
         print(f"{'import ' + name:<40} {best.get(name, 0.0):>8.1f}")
+    if shutil.which("valgrind") is not None:
+        for code in ("pass", "import linefollow_sim.cli"):
+            argv = ["valgrind", "--tool=cachegrind", "--cache-sim=no"]
+            argv += ["--cachegrind-out-file=/dev/null", sys.executable, "-c", code]
+            proc = subprocess.run(argv, capture_output=True, text=True)
+            refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
+            count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
+            print(f"{'python -c ' + repr(code):<40} {count / 1e9:>8.3f} G instructions (valgrind)")
     for maze in ("paper_fig2.toml", "corners.toml"):
         runs = []
         for _ in range(repeat):
