@@ -117,13 +117,13 @@ def _generated(tmp: Path, cols: int, rows: int, loops: float) -> Path:
 
 
 def _measured(
-    argv: list[str], env: dict[str, str] | None = None
+    argv: list[str], env: dict[str, str] | None = None, cwd: Path | None = None
 ) -> tuple[float, float, float, str]:
     """(wall s, CPU s, peak RSS MiB, stdout+stderr) of one child process, from its own
     resource usage (os.wait4: that child's, not every child's so far)."""
     with tempfile.TemporaryFile("w+") as out:
         t0 = time.perf_counter()
-        proc = subprocess.Popen(argv, stdout=out, stderr=subprocess.STDOUT, env=env)
+        proc = subprocess.Popen(argv, stdout=out, stderr=subprocess.STDOUT, env=env, cwd=cwd)
         _, status, usage = os.wait4(proc.pid, 0)
         wall = time.perf_counter() - t0
         proc.returncode = os.waitstatus_to_exitcode(status)
@@ -139,7 +139,8 @@ def _whole_run(maze: Path, core: str, out: Path) -> tuple[float, float, float, f
     --no-png`` process (as the script runs: its fast exit included)."""
     env = dict(os.environ, **{CORE_ENV: core})
     argv = [sys.executable, "-m", "linefollow_sim", "run", str(maze), "--no-png", "--quiet"]
-    wall, cpu, rss, _ = _measured(argv + ["--out", str(out)], env)
+    # cwd: away from a source tree, whose package `-m` would run before PYTHONPATH's.
+    wall, cpu, rss, _ = _measured(argv + ["--out", str(out)], env, cwd=out.parent)
     report = json.loads((out / "report.json").read_text())
     if report["status"] != "ok":
         raise SystemExit(f"bench: {maze} ended {report['status']}: {report['reason']}")
@@ -277,6 +278,27 @@ def bench_instructions() -> None:
                 counts.append((int(refs[-1].split()[-1].replace(",", "")), int(ticks[-1][6:])))
             (i1, t1), (i2, t2) = counts
             print(f"{name:<30} {core:<9} {t2 - t1:>7} {(i2 - i1) / (t2 - t1):>22,.0f}", flush=True)
+    # The whole process, as the script runs (OpenCV's worker threads may spin: +-a few %).
+    with tempfile.TemporaryDirectory() as out:
+        argv = [
+            "valgrind",
+            "--tool=cachegrind",
+            "--cache-sim=no",
+            "--cachegrind-out-file=/dev/null",
+        ]
+        argv += [
+            sys.executable,
+            "-m",
+            "linefollow_sim",
+            "run",
+            str(ROOT / "mazes" / "paper_fig2.toml"),
+        ]
+        proc = subprocess.run(
+            argv + ["--no-png", "--quiet", "--out", out], capture_output=True, text=True, cwd=out
+        )
+    refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
+    count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
+    print(f"whole `linefollow-sim run paper_fig2.toml --no-png`: {count / 1e9:.2f} G instructions")
 
 
 def bench_wall(repeat: int) -> None:
