@@ -279,26 +279,19 @@ def bench_instructions() -> None:
             (i1, t1), (i2, t2) = counts
             print(f"{name:<30} {core:<9} {t2 - t1:>7} {(i2 - i1) / (t2 - t1):>22,.0f}", flush=True)
     # The whole process, as the script runs (OpenCV's worker threads may spin: +-a few %).
-    with tempfile.TemporaryDirectory() as out:
-        argv = [
-            "valgrind",
-            "--tool=cachegrind",
-            "--cache-sim=no",
-            "--cachegrind-out-file=/dev/null",
-        ]
-        argv += [
-            sys.executable,
-            "-m",
-            "linefollow_sim",
-            "run",
-            str(ROOT / "mazes" / "paper_fig2.toml"),
-        ]
-        proc = subprocess.run(
-            argv + ["--no-png", "--quiet", "--out", out], capture_output=True, text=True, cwd=out
-        )
-    refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
-    count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
-    print(f"whole `linefollow-sim run paper_fig2.toml --no-png`: {count / 1e9:.2f} G instructions")
+    with tempfile.TemporaryDirectory() as tmp_s:
+        tmp = Path(tmp_s)
+        for name, maze in (
+            ("paper_fig2.toml", ROOT / "mazes" / "paper_fig2.toml"),
+            ("generated 8x8, loops 0.3", _generated(tmp, 8, 8, 0.3)),
+        ):
+            argv = ["valgrind", "--tool=cachegrind", "--cache-sim=no"]
+            argv += ["--cachegrind-out-file=/dev/null", sys.executable, "-m", "linefollow_sim"]
+            argv += ["run", str(maze), "--no-png", "--quiet", "--out", str(tmp / "out")]
+            proc = subprocess.run(argv, capture_output=True, text=True, cwd=tmp)
+            refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
+            count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
+            print(f"whole run --no-png, {name:<24} {count / 1e9:>6.2f} G instructions", flush=True)
 
 
 def bench_wall(repeat: int) -> None:
