@@ -381,6 +381,8 @@ def cut_gap(
     nx_, ny_ = -ty / norm, tx / norm
     half = width_m / 2 + 1.5 * floor.resolution_m
     shift = 4
+    import cv2  # here only when a floor has gaps to cut
+
     for k in range(len(xs) - 1):
         quad = []
         for j, side in ((k, 1), (k + 1, 1), (k + 1, -1), (k, -1)):
