@@ -165,7 +165,8 @@ def test_start_and_goal_must_be_dead_ends(write_maze):
     assert "start point 'A' must be a dead end" in _error(
         write_maze, VALID.replace('start = "S"', 'start = "A"')
     )
-    assert "goal point 'A' must be a dead end" in _error(
+    # A two-edge goal may be a pass-through end zone, but only on a straight line.
+    assert "goal point 'A' has two edges at an angle" in _error(
         write_maze, VALID.replace('goal = "F"', 'goal = "A"')
     )
     assert "'goal' names unknown point 'Z'" in _error(

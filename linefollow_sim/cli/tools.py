@@ -41,20 +41,28 @@ def add_generate(sub: argparse._SubParsersAction) -> None:
         default=0.2,
         help="fraction of the non-tree grid edges added back as loops, 0..1",
     )
+    p.add_argument(
+        "--curves",
+        type=bounded_float(0.0, 1.0, "--curves"),
+        default=0.0,
+        help="share of the bendable places bent (corners rounded into curves, S-bends: a "
+        "format v2 file), 0..1",
+    )
     p.add_argument("--seed", type=seed, default=0, help="seed of the maze's layout")
     p.add_argument("-o", "--out", type=Path, required=True, help="maze file to write")
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
     try:
-        data = generate_mapping(args.cols, args.rows, args.loops, args.seed)
+        data = generate_mapping(args.cols, args.rows, args.loops, args.seed, curves=args.curves)
     except ValueError as exc:
         raise ParamsError(str(exc)) from None
     write_maze_toml(args.out, data)
     maze = load_maze(args.out)  # what we wrote must load and validate
     print(
         f"{args.out}: {len(maze.points)} points ({junction_count(maze)} junctions), "
-        f"{len(maze.edges)} edges, shortest path {maze.shortest_path_length_m() * 100:.0f} cm"
+        f"{len(maze.edges)} edges ({len(maze.curves)} curved), "
+        f"shortest path {maze.shortest_path_length_m() * 100:.0f} cm"
     )
     return EXIT_OK
 

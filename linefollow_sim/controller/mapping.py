@@ -56,6 +56,13 @@ class MappingParams(Params):
     be: the maze format's minimum). ``loop_closure``: when a new edge reaches a known point, every
     coordinate is re-solved by least squares over all measured edge vectors (the drift
     spread round the loop instead of left at the point where it closed).
+
+    ``max_points``: the firmware bounds its own map. A new point beyond the budget ends the
+    mapping ``goal_not_found`` with a reason that names the budget (a maze too large for
+    the robot, or a map run away by misread points). The default, 250: the generated
+    106-point maze of docs/hardware.md peaks at 77.1 kB of MicroPython heap with records
+    off, map included; scaled linearly (an upper bound: not all of it grows with the map)
+    250 points stay under 182 kB, within the RP2040's 190 kB.
     """
 
     FIELDS = (
@@ -92,6 +99,15 @@ class MappingParams(Params):
             "after mapping: put back on the start, or drive back by the map",
             choices=("place", "drive"),
         ),
+        Param(
+            "max_points",
+            250,
+            "",
+            "the map's point budget: a mapping that would need more stops goal_not_found "
+            "(the robot's heap holds about this many, with room to plan)",
+            lo=2,
+            hi=100_000,
+        ),
     )
     tolerance_m: float
     objective: str
@@ -99,6 +115,7 @@ class MappingParams(Params):
     point_separation_m: float
     loop_closure: bool
     return_to_start: str
+    max_points: int
 
 
 FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted over
@@ -106,6 +123,10 @@ MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
 RIDGE = 0.01  # the fit's pull of both rates towards 0 (per unit weight)
 QUARTERS = {0: 0, 1: 1, 2: 2, 3: -1}  # a change of absolute direction as quarter turns
+# A segment with no net turn that ends this far to the side of the line it left along (or
+# this share of its length, on long ones) is an S-bend: placed by its displacement.
+SIDE_STEP_M = 0.06
+SIDE_STEP_SHARE = 0.06
 CURVE_WEIGHT = 0.25  # loop closure: a curve's dead-reckoned displacement against a straight
 
 
@@ -114,6 +135,7 @@ class MappingNavigator(Navigator):
 
     name = "mapping"
     handles_loops = True  # no exploration budget: mapping ends when every way is explored
+    probes_end_zone = True  # cross the end zone before deciding: the line may go on
 
     def __init__(self, params: MappingParams | None = None) -> None:
         self.p = params or MappingParams()
@@ -233,6 +255,26 @@ class MappingNavigator(Navigator):
         angle = math.atan2(at.seg_dy_m, at.seg_dx_m) - frame
         return quarters, (chord * math.cos(angle), chord * math.sin(angle))
 
+    def _side_step(self, at: Arrival) -> tuple | None:
+        """(0, displacement in the map frame) when a segment with no net turn ended more
+        than ``SIDE_STEP_M`` to the side of the line it left along (an S-bend), else None.
+
+        The displacement is turned into the map frame as a curve's is (the frame where the
+        robot was half-way along). A straight segment ends a few millimetres to the side
+        (the frame's error times its length, the point's side offset): right-angle mazes
+        never reach the threshold, and their segments keep the paper's rule."""
+        if at.segment_m <= 0.0:
+            return None
+        frame = self._frame_at(at.travelled_m - 0.5 * at.segment_m, self._quarters * math.pi / 2)
+        chord = math.sqrt(at.seg_dx_m * at.seg_dx_m + at.seg_dy_m * at.seg_dy_m)
+        angle = math.atan2(at.seg_dy_m, at.seg_dx_m) - frame
+        vx, vy = chord * math.cos(angle), chord * math.sin(angle)
+        ux, uy = UNIT[self.direction]
+        side = ux * vy - uy * vx  # to the left of the direction the segment left in
+        if abs(side) <= max(SIDE_STEP_M, SIDE_STEP_SHARE * at.segment_m):
+            return None
+        return 0, (vx, vy)
+
     def _learn_frame(self, at: Arrival, direction: int) -> None:
         """The odometry frame's offset from the map's, from a straight segment's travel
         (its chord's direction: the frame where the robot was half-way along)."""
@@ -295,8 +337,13 @@ class MappingNavigator(Navigator):
         curve = self._curve(at)
         leave = self.direction  # the direction the segment left prev in
         if curve is None:
+            curve = self._side_step(at)
+        if curve is None:
             coord = (px + at.segment_m * dx, py + at.segment_m * dy)
             self._learn_frame(at, leave)
+        elif curve[0] == 0:  # an S-bend: a sideways step, no net turn
+            vx, vy = curve[1]
+            coord = (px + vx, py + vy)
         else:
             quarters, (vx, vy) = curve
             coord = (px + vx, py + vy)
@@ -314,6 +361,15 @@ class MappingNavigator(Navigator):
         if n is not None and known is None:
             kx, ky = self.coordinate[n]
             closes_loop = length(coord[0] - kx, coord[1] - ky) > 0.002
+        if n is None and self.total_points >= self.p.max_points:
+            # Out of memory for the map: stop, and say so, rather than let the heap fail.
+            self.finished = True
+            self.failure = GOAL_NOT_FOUND
+            self.failure_reason = (
+                f"the map reached its budget of {self.p.max_points} points "
+                "(mapping.max_points) before every way was explored"
+            )
+            return -1
         if n is None:
             n = self.total_points
             self.coordinate.append(coord)
@@ -399,6 +455,8 @@ class MappingNavigator(Navigator):
         if self._plan is not None:
             return self._follow_plan(ways, at)
         n = self._arrive(ways, at)
+        if n < 0:
+            return STOP_HERE  # over the point budget (failure set)
         if self._route and self._route[0] == n and len(self._route) > 1:
             # On a trip along known edges: on to the next point of the route.
             self._route.pop(0)

@@ -27,8 +27,11 @@ def generate_mapping(
     seed: int,
     min_gap_cm: float = 20.0,
     max_gap_cm: float = 45.0,
+    curves: float = 0.0,
 ) -> dict:
-    """The maze as a v1 file's table (cm), ready for ``maze_from_mapping`` or TOML."""
+    """The maze as a v1 file's table (cm), ready for ``maze_from_mapping`` or TOML; with
+    ``curves`` above 0, a v2 table with that share of its bendable places bent (see
+    :func:`add_curves`)."""
     if cols < 2 or rows < 2:
         raise ValueError("a generated maze needs at least 2 columns and 2 rows")
     if cols > MAX_GRID or rows > MAX_GRID:
@@ -120,19 +123,170 @@ def generate_mapping(
     name[start], name[goal] = "S", "F"
     edge_list = sorted({tuple(sorted((name[a], name[b]))) for a in alive for b in adj[a]})
     command = f"linefollow-sim generate --cols {cols} --rows {rows} --loops {loops:g} --seed {seed}"
-    return {
-        "name": f"generated-{cols}x{rows}-loops{loops:g}-seed{seed}",
-        "description": command,
+    extra = f" --curves {curves:g}" if curves > 0 else ""
+    data = {
+        "name": f"generated-{cols}x{rows}-loops{loops:g}-seed{seed}"
+        + (f"-curves{curves:g}" if curves > 0 else ""),
+        "description": command + extra,
         "start": "S",
         "goal": "F",
         "edges": [list(e) for e in edge_list],
         "points": {name[n]: [xs[n[0]], ys[n[1]]] for n in alive},
     }
+    return add_curves(data, curves, seed) if curves > 0 else data
 
 
-def generate(cols: int, rows: int, loops: float, seed: int) -> Maze:
-    """A validated random maze."""
-    data = generate_mapping(cols, rows, loops, seed)
+# S-bends the generator draws: a sideways step of at least this much, and this share of
+# the run (the mapping tells an S-bend from a straight by how far it ends to the side:
+# see MappingNavigator._side_step), on a run of at most MAX_SBEND_RUN_CM.
+MIN_STEP_CM = 12.0
+MIN_STEP_SHARE = 0.15
+MAX_STEP_SHARE = 0.3  # steeper, and the followers arrive at the next junction askew
+MAX_SBEND_RUN_CM = 90.0
+MIN_CURVE_RADIUS_CM = 10.0  # the format allows 8 cm; the followers' margin
+
+
+def _unit(a: list, b: list) -> tuple[int, float]:
+    """(direction number, length) of the axis-aligned vector a -> b (cm)."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    if abs(dx) >= abs(dy):
+        return (1 if dx > 0 else 3), abs(dx)
+    return (2 if dy > 0 else 4), abs(dy)
+
+
+def _curve_candidates(data: dict) -> list[tuple]:
+    """Ways to bend the maze's tape, each (kind, names...): ``corner`` C (a right-angle
+    corner rounded into one curve), ``zigzag`` C1 C2 (two corners turning back to the
+    first heading: one S-bend), ``stub`` B (a dead end moved sideways: its edge an
+    S-bend). The edges within two points of the start, and the goal's, stay straight."""
+    pts, edges = data["points"], [tuple(e) for e in data["edges"]]
+    adj: dict[str, list[str]] = {n: [] for n in pts}
+    for a, b in edges:
+        adj[a].append(b)
+        adj[b].append(a)
+    # Straight near the start: the mapping turns a curve into its map by the frame the
+    # straight segments before it showed (one alone cannot show the encoders' turn error).
+    near_start = {data["start"]} | set(adj[data["start"]])
+    near_start |= {m for n in near_start for m in adj[n]}
+    keep = near_start | {data["goal"]} | set(adj[data["goal"]])
+    out: list[tuple] = []
+    for c in sorted(pts):
+        if c in keep:
+            continue
+        if len(adj[c]) == 1:
+            out.append(("stub", c))
+        elif len(adj[c]) == 2:
+            out.append(("corner", c))
+            for d in sorted(adj[c]):
+                if d not in keep and len(adj[d]) == 2 and c < d:
+                    out.append(("zigzag", c, d))
+    return out
+
+
+def _bend(data: dict, cand: tuple, rng: random.Random) -> dict | None:
+    """``data`` with one candidate bent (a new table), or None where it does not fit."""
+    pts = {k: list(v) for k, v in data["points"].items()}
+    edges = [list(e) for e in data["edges"]]
+    curves = [list(c) for c in data.get("curves", [])]
+    words = {1: "east", 2: "north", 3: "west", 4: "south"}
+
+    def nbrs(n: str) -> list[str]:
+        return sorted([b for a, b in edges if a == n] + [a for a, b in edges if b == n])
+
+    def drop(a: str, b: str) -> None:
+        edges.remove([a, b] if [a, b] in edges else [b, a])
+
+    kind = cand[0]
+    if kind == "stub":
+        (b,) = cand[1:]
+        (a,) = nbrs(b)
+        way, run = _unit(pts[a], pts[b])
+        # Sideways by the step; further on too where the run is too short for it.
+        step = round(rng.uniform(MIN_STEP_CM, 1.5 * MIN_STEP_CM))
+        longer = max(run, round(step / rng.uniform(MIN_STEP_SHARE, MAX_STEP_SHARE)))
+        if longer > MAX_SBEND_RUN_CM:
+            return None
+        axis = 0 if way in (2, 4) else 1  # the sideways axis
+        ux, uy = (1, 0) if way == 1 else (0, 1) if way == 2 else (-1, 0) if way == 3 else (0, -1)
+        pts[b][0] += ux * (longer - run)
+        pts[b][1] += uy * (longer - run)
+        pts[b][axis] += step * rng.choice((-1, 1))
+        drop(a, b)
+        curves.append([a, b, words[way], words[way]])
+    else:
+        corners = cand[1:]
+        ends = [n for c in corners for n in nbrs(c) if n not in corners]
+        if len(ends) != 2 or ends[0] == ends[1] or sorted(ends) in (sorted(e) for e in edges):
+            return None
+        a, b = ends
+        chain = [a, *corners, b] if nbrs(corners[0]).count(a) else [a, *corners[::-1], b]
+        leave, _ = _unit(pts[chain[0]], pts[chain[1]])
+        arrive, _ = _unit(pts[chain[-2]], pts[chain[-1]])
+        if kind == "zigzag" and leave != arrive:
+            return None  # a U or a staircase's turn: not an S-bend
+        if kind == "corner":
+            # The rounded corner's arc runs straight into the end of its shorter run: no
+            # junction there (the robot reads a junction along a straight line).
+            _, run_a = _unit(pts[a], pts[chain[1]])
+            _, run_b = _unit(pts[chain[1]], pts[b])
+            arc_ends = [a] if run_a < run_b else [b] if run_b < run_a else [a, b]
+            if any(len(nbrs(n)) > 2 for n in arc_ends):
+                return None
+        if kind == "zigzag":
+            _, step_cm = _unit(pts[chain[1]], pts[chain[2]])
+            along = 1 if leave in (2, 4) else 0
+            run = abs(pts[b][along] - pts[a][along])
+            low = max(MIN_STEP_CM, MIN_STEP_SHARE * run)
+            if not low <= step_cm <= MAX_STEP_SHARE * run or run > MAX_SBEND_RUN_CM:
+                return None
+        for u, v in zip(chain, chain[1:]):
+            drop(u, v)
+        for c in corners:
+            del pts[c]
+        curves.append([a, b, words[leave], words[arrive]])
+    return {**data, "version": 2, "points": pts, "edges": edges, "curves": curves}
+
+
+def add_curves(data: dict, share: float, seed: int) -> dict:
+    """Bend a ``share`` (0..1) of the maze's bendable places (see _curve_candidates) into
+    curves and S-bends; each bend is kept only if the maze still validates and its curves
+    bend no tighter than ``MIN_CURVE_RADIUS_CM``. Deterministic for a seed."""
+    from linefollow_sim.errors import MazeFormatError
+    from linefollow_sim.track.curves import DIRECTION_WORDS, min_radius
+
+    if not 0.0 <= share <= 1.0:
+        raise ValueError("curves must be a fraction between 0 and 1")
+    rng = random.Random(seed * 7919 + 17)
+    cands = _curve_candidates(data)
+    rng.shuffle(cands)
+    want = round(share * len(cands))
+    done, used = 0, set[str]()
+    for cand in cands:
+        if done >= want:
+            break
+        if used & set(cand[1:]):
+            continue  # a point already bent away, or moved
+        bent = _bend(data, cand, rng)
+        if bent is None:
+            continue
+        a, b, lw, aw = bent["curves"][-1]
+        pa, pb = bent["points"][a], bent["points"][b]
+        leave, arrive = DIRECTION_WORDS[lw], DIRECTION_WORDS[aw]
+        try:
+            if min_radius(tuple(pa), tuple(pb), leave, arrive) < MIN_CURVE_RADIUS_CM:
+                continue
+            maze_from_mapping(bent, "<generated>")
+        except (MazeFormatError, ValueError, ZeroDivisionError):
+            continue
+        data = bent
+        used |= set(cand[1:]) | {a, b}
+        done += 1
+    return data
+
+
+def generate(cols: int, rows: int, loops: float, seed: int, curves: float = 0.0) -> Maze:
+    """A validated random maze (``curves``: the share of bendable places bent)."""
+    data = generate_mapping(cols, rows, loops, seed, curves=curves)
     return maze_from_mapping(data, f"<{data['name']}>")
 
 
@@ -142,9 +296,11 @@ def junction_count(maze: Maze) -> int:
 
 
 def write_maze_toml(path: Path, data: dict) -> None:
-    """Write a generated maze as a v1 file."""
-    lines = [
-        f"# {data['description']}",
+    """Write a generated maze as a v1 file (v2 with curves)."""
+    lines = [f"# {data['description']}"]
+    if data.get("version", 1) != 1:
+        lines.append(f"version = {data['version']}")
+    lines += [
         f'name = "{data["name"]}"',
         f'description = "{data["description"]}"',
         f'start = "{data["start"]}"',
@@ -152,7 +308,12 @@ def write_maze_toml(path: Path, data: dict) -> None:
         "edges = [",
     ]
     lines += [f'  ["{a}", "{b}"],' for a, b in data["edges"]]
-    lines += ["]", "", "[points]   # cm"]
+    lines += ["]"]
+    if data.get("curves"):
+        lines += ["curves = [   # from, to, leaving heading, arriving heading"]
+        lines += [f'  ["{a}", "{b}", "{lw}", "{aw}"],' for a, b, lw, aw in data["curves"]]
+        lines += ["]"]
+    lines += ["", "[points]   # cm"]
     lines += [f"{n} = [{x:g}, {y:g}]" for n, (x, y) in data["points"].items()]
     if data.get("imperfections"):
         from linefollow_sim.toml_params import toml_value

@@ -22,7 +22,7 @@ junction and the encoders since), so that segments end and start at the junction
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
-from linefollow_sim.controller.vocab import EXPLORE, LEFT, RIGHT, RUNNING, STRAIGHT
+from linefollow_sim.controller.vocab import EXPLORE, FAST, LEFT, RIGHT, RUNNING, STRAIGHT
 
 
 class CrossingPhase(Phase):
@@ -56,6 +56,11 @@ class CrossingPhase(Phase):
             if self.all_dark_s is None:
                 self.all_dark_s = m.edge_s
             if s - self.all_dark_s > p.end_zone_m:
+                if m.stage != FAST and getattr(m.navigator, "probes_end_zone", False):
+                    # Cross the zone first: the line may go on past it (a pass-through goal).
+                    m.end_zone.begin_probe(s, self.all_dark_s)
+                    m.go("end_zone")
+                    return m.hold_axis()
                 # The goal point is the end zone's centre, half its size past its edge.
                 goal_ahead = self.all_dark_s - s + m.g.sensor_offset_m
                 goal_ahead += p.end_zone_size_m / 2

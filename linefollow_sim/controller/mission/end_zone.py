@@ -10,8 +10,21 @@ on a short goal edge.)
 """
 
 from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
-from linefollow_sim.controller.vocab import BACK, EXPLORE, EXPLORED, FINISHED
+from linefollow_sim.controller.vocab import (
+    BACK,
+    EXPLORE,
+    EXPLORED,
+    FINISHED,
+    RUNNING,
+    STRAIGHT,
+)
+
+# The probe of a pass-through goal: from half a centimetre past the zone's far edge (its
+# nominal size; the array's reading there is the line, not the zone's edge) to 1.5 cm.
+PROBE_FROM_M = 0.005
+PROBE_TO_M = 0.015
 
 
 class EndZonePhase(Phase):
@@ -21,13 +34,49 @@ class EndZonePhase(Phase):
         self.start_s = 0.0  # where the end zone was recognised
         self.edge_s = 0.0  # where the array reached the zone's edge
         self.choice = ""  # the navigator's answer at the goal
+        self.probing = False  # crossing the zone to see whether the line goes on
+        self.line_on = False  # the probe saw the line past the zone's far edge
 
     def begin(self, s: float, edge_s: float, choice: str) -> None:
         self.start_s = s
         self.edge_s = edge_s
         self.choice = choice
+        self.probing = False
+
+    def begin_probe(self, s: float, edge_s: float) -> None:
+        """Cross the zone before deciding (the navigator asks for it while exploring)."""
+        self.begin(s, edge_s, "")
+        self.probing = True
+        self.line_on = False
+
+    def probe(self, m, t: float, s: float, mask: int, offset: float | None) -> Command | None:
+        """Drive the array across the zone; just past its far edge (by the nominal size),
+        tape under part of the array, not all of it, is the line going on: the goal is
+        a pass-through point with a way straight on. Then decide (None: still crossing)."""
+        past = s - self.edge_s - m.p.end_zone_size_m
+        if past >= PROBE_FROM_M and mask and mask != m.all_sensors:
+            self.line_on = True
+        if past < PROBE_TO_M:
+            return m.hold_axis()
+        self.probing = False
+        c = m.crossing
+        goal_ahead = self.edge_s - s + m.g.sensor_offset_m + m.p.end_zone_size_m / 2
+        ways = frozenset((STRAIGHT,)) if self.line_on else frozenset()
+        self.choice = decide(m, t, ways, goal_ahead, c.axle_side_m(m), goal=True)
+        if m.status != RUNNING and m.status != EXPLORED:
+            return STOP
+        if self.choice == STRAIGHT:  # on along the line past the zone (a segment opened)
+            m.follower.reset()
+            m.ignore_until = s + m.p.after_turn_ignore_m
+            m.go("follow")
+            return m.following.step(m, t, s, mask, offset)
+        return None
 
     def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+        if self.probing:
+            cmd = self.probe(m, t, s, mask, offset)
+            if cmd is not None:
+                return cmd
         if s - self.start_s < m.p.end_zone_drive_m:
             return m.hold_axis()
         if abs(m.speed.mps) > m.p.stopped_mps:

@@ -8,7 +8,8 @@ Rules, in the order they are checked: known keys only, every number finite and i
 points are [x, y] numbers within a kilometre and distinct; edges join two known points,
 once, along an axis; edges cross or touch only at a shared point, a point lies on no edge
 it does not end, tapes stay twice their width apart; no two edges leave a point the same
-way, no point joins two edges in a straight line; start and goal are different dead ends;
+way, no point joins two edges in a straight line; start and goal are different dead ends
+(the goal may instead lie in the middle of a straight line: a pass-through end zone);
 every point is connected to the start; the end zone holds only the goal's own edge; every
 edge is at least ``MIN_EDGE_CM`` long and any two points at least ``MIN_SEPARATION_CM``
 apart (the robot tells points apart by where they are: closer ones merge in its map).
@@ -213,7 +214,10 @@ def _check_directions(
     points: dict[str, Point],
     adjacency: dict[str, list[str]],
     curves: dict[tuple[str, str], tuple[int, int]] | None = None,
+    goal: str | None = None,
 ) -> None:
+    """No two edges leave a point the same way; no point but a pass-through goal (its end
+    zone makes it visible) joins two edges in a straight line."""
     curves = curves or {}
     for p, nbrs in adjacency.items():
         x, y = points[p]
@@ -226,10 +230,16 @@ def _check_directions(
                     "in the same direction"
                 )
             dirs[way] = n
-        if len(dirs) == 2 and (set(dirs) == {1, 3} or set(dirs) == {2, 4}):
+        straight = len(dirs) == 2 and (set(dirs) == {1, 3} or set(dirs) == {2, 4})
+        if straight and p != goal:
             raise MazeFormatError(
                 f"{where}: point '{p}' joins two edges in a straight line; a robot cannot see it "
                 "(merge the edges, or add a branch)"
+            )
+        if p == goal and len(dirs) == 2 and not straight:
+            raise MazeFormatError(
+                f"{where}: goal point '{p}' has two edges at an angle; a goal is a dead end "
+                "or lies in the middle of a straight line (a pass-through end zone)"
             )
 
 
@@ -373,9 +383,12 @@ def _check_start_goal(
         p = data[role]
         if not isinstance(p, str) or p not in points:
             raise MazeFormatError(f"{where}: '{role}' names unknown point {p!r}")
+        if role == "goal" and len(adjacency[p]) == 2:
+            continue  # a pass-through end zone; its line is checked with the directions
         if len(adjacency[p]) != 1:
+            also = " or in the middle of a straight line (two edges)" if role == "goal" else ""
             raise MazeFormatError(
-                f"{where}: {role} point '{p}' must be a dead end (one edge), "
+                f"{where}: {role} point '{p}' must be a dead end (one edge){also}, "
                 f"it has {len(adjacency[p])}"
             )
     if data["start"] == data["goal"]:
@@ -407,6 +420,20 @@ def _check_end_zone(
     measured along its tape, not its bounding box)."""
     half = opts["end_zone_size"] / 2
     gx, gy = points[goal]
+    through = [e for e in edges if goal in e]
+    if len(through) == 2:
+        # A pass-through zone: the robot crosses it to look for the line on its far side,
+        # then follows that line on; it needs a shortest edge's worth of it past the zone.
+        for a, b in through:
+            other = b if a == goal else a
+            d = math.hypot(points[other][0] - gx, points[other][1] - gy)
+            if d < half + MIN_EDGE_CM - _EPS_CM:
+                raise MazeFormatError(
+                    f"{where}: edge {a}-{b} through the end zone at goal '{goal}' is "
+                    f"{d:.1f} cm long; a pass-through goal's edges must be at least "
+                    f"{half + MIN_EDGE_CM:g} cm (half the zone and the {MIN_EDGE_CM:g} cm "
+                    "shortest edge)"
+                )
     lo, hi = (gx - half, gy - half), (gx + half, gy + half)
     width = opts["line_width"]
     lines = _curve_lines(points, curves or {}, width / 2)
@@ -513,7 +540,7 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
     for a, b in edges:
         adjacency[a].append(b)
         adjacency[b].append(a)
-    _check_directions(where, points, adjacency, curves)
+    _check_directions(where, points, adjacency, curves, data["goal"])
     _check_start_goal(where, data, points, adjacency)
     _check_end_zone(where, points, edges, data["goal"], opts, curves)
     _check_lengths(where, points, edges, curves)
