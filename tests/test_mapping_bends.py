@@ -77,13 +77,23 @@ def test_an_s_bend_is_placed_by_its_displacement(write_maze, follower):
 def test_a_straight_segment_a_few_cm_to_the_side_keeps_the_papers_rule():
     """The threshold: 6 cm (and 6 % of the length) to the side. Below it, a segment is a
     straight along its absolute direction, whatever the odometry's displacement says."""
+
+    def after_a_straight(dx_m: float, dy_m: float) -> tuple:
+        nav = MappingNavigator()
+        # A straight 50 cm north teaches the frame (odometry and map agree).
+        nav._arrive(frozenset({STRAIGHT}), arrival(0, 0, 0, 0.5, 0.5, False, None, 0.0, 0.5))
+        at = arrival(0, 0, 0, 1.5, 1.0, False, None, dx_m, dy_m)
+        n = nav._arrive(frozenset({"left"}), at)
+        return nav.coordinate[n], bool(nav.curved)
+
+    # Driving on north 1 m, the odometry drifted 4 cm east: a straight, the paper's rule.
+    assert after_a_straight(0.04, 1.0) == ((0.0, 1.5), False)
+    coord, curved = after_a_straight(0.12, 0.99)  # 12 cm: an S-bend, by its displacement
+    assert coord == pytest.approx((0.12, 1.49)) and curved
+    # Without a straight before it (no frame learned), the paper's rule whatever the step.
     nav = MappingNavigator()
-    # Driving north 1 m, the odometry drifted 4 cm east (its frame not yet learned).
-    n = nav._arrive(frozenset({"left"}), arrival(0, 0, 0, 1.0, 1.0, False, None, 0.04, 1.0))
-    assert nav.coordinate[n] == (0.0, 1.0) and not nav.curved
-    nav2 = MappingNavigator()
-    n = nav2._arrive(frozenset({"left"}), arrival(0, 0, 0, 1.0, 1.0, False, None, 0.12, 0.99))
-    assert nav2.coordinate[n] == pytest.approx((0.12, 0.99)) and nav2.curved
+    n = nav._arrive(frozenset({"left"}), arrival(0, 0, 0, 1.0, 1.0, False, None, 0.12, 0.99))
+    assert nav.coordinate[n] == (0.0, 1.0)
 
 
 def test_generated_mazes_with_curves_and_s_bends_are_mapped():

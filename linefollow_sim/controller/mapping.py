@@ -122,6 +122,7 @@ FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted ov
 MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
 RIDGE = 0.01  # the fit's pull of both rates towards 0 (per unit weight)
+QUARTER = math.pi / 2
 QUARTERS = {0: 0, 1: 1, 2: 2, 3: -1}  # a change of absolute direction as quarter turns
 # A segment with no net turn that ends this far to the side of the line it left along (or
 # this share of its length, on long ones) is an S-bend: placed by its displacement.
@@ -243,10 +244,19 @@ class MappingNavigator(Navigator):
         the offset between the two that the last straight segment showed (its odometry
         direction against the map direction it ran along: the encoders' heading drifts,
         the map's directions do not). The end headings only count the quarter turns: where
-        a curve runs into its point the robot is still turning when it meets it."""
-        turn = at.seg_end_heading_rad - at.seg_start_heading_rad
+        a curve runs into its point the robot is still turning when it meets it; a
+        straight the robot set off along askew (its turn stopped short) ends along the
+        line, no turn in the map's frame."""
+        # The turn: the heading it arrived with, in the map's frame, against the direction
+        # it left in (not against the heading it set off with: a turn at the last point
+        # stopped short leaves the follower to finish it on the segment).
+        end_frame = self._frame_at(at.travelled_m, self._quarters * math.pi / 2)
+        turn = at.seg_end_heading_rad - end_frame - (self.direction - 1) * math.pi / 2
+        turn = math.atan2(math.sin(turn), math.cos(turn))
         quarters = int(math.floor(turn / (math.pi / 2) + 0.5))
-        if quarters == 0 or at.segment_m <= 0.0:
+        # ... and the heading turned as much on the segment itself (the encoders alone).
+        own = at.seg_end_heading_rad - at.seg_start_heading_rad
+        if quarters == 0 or at.segment_m <= 0.0 or int(math.floor(own / QUARTER + 0.5)) != quarters:
             return None
         chord = math.sqrt(at.seg_dx_m * at.seg_dx_m + at.seg_dy_m * at.seg_dy_m)
         # The frame half-way round the curve: half its turn and half its length on.
@@ -260,11 +270,18 @@ class MappingNavigator(Navigator):
         than ``SIDE_STEP_M`` to the side of the line it left along (an S-bend), else None.
 
         The displacement is turned into the map frame as a curve's is (the frame where the
-        robot was half-way along). A straight segment ends a few millimetres to the side
-        (the frame's error times its length, the point's side offset): right-angle mazes
-        never reach the threshold, and their segments keep the paper's rule."""
-        if at.segment_m <= 0.0:
+        robot was half-way along), once three straight segments have taught the frame's
+        fit, or without a turn since the last (before, a quarter turn's error, 3 degrees
+        with a wheel base 3 % off, puts a 1.1 m straight 7.8 cm to the side: every segment
+        keeps the paper's rule then). A
+        straight segment ends a few centimetres to the side at most (the frame's error
+        times its length, the point's side offset): right-angle mazes stay under the
+        threshold, and their segments keep the paper's rule."""
+        frames = self._frames
+        if at.segment_m <= 0.0 or not frames:
             return None
+        if len(frames) < 3 and frames[-1][1] != self._quarters * QUARTER:
+            return None  # turned since the last straight, and too few to fit the turn error
         frame = self._frame_at(at.travelled_m - 0.5 * at.segment_m, self._quarters * math.pi / 2)
         chord = math.sqrt(at.seg_dx_m * at.seg_dx_m + at.seg_dy_m * at.seg_dy_m)
         angle = math.atan2(at.seg_dy_m, at.seg_dx_m) - frame
