@@ -190,8 +190,9 @@ def _bend(data: dict, cand: tuple, rng: random.Random) -> dict | None:
     curves = [list(c) for c in data.get("curves", [])]
     words = {1: "east", 2: "north", 3: "west", 4: "south"}
 
-    def nbrs(n: str) -> list[str]:
-        return sorted([b for a, b in edges if a == n] + [a for a, b in edges if b == n])
+    def nbrs(n: str) -> list[str]:  # along straight edges and curves alike
+        links = edges + [c[:2] for c in curves]
+        return sorted([b for a, b in links if a == n] + [a for a, b in links if b == n])
 
     def drop(a: str, b: str) -> None:
         edges.remove([a, b] if [a, b] in edges else [b, a])
@@ -200,6 +201,8 @@ def _bend(data: dict, cand: tuple, rng: random.Random) -> dict | None:
     if kind == "stub":
         (b,) = cand[1:]
         (a,) = nbrs(b)
+        if [a, b] not in edges and [b, a] not in edges:
+            return None  # its edge is a curve already
         way, run = _unit(pts[a], pts[b])
         # Sideways by the step; further on too where the run is too short for it.
         step = round(rng.uniform(MIN_STEP_CM, 1.5 * MIN_STEP_CM))
@@ -222,6 +225,8 @@ def _bend(data: dict, cand: tuple, rng: random.Random) -> dict | None:
         chain = [a, *corners, b] if nbrs(corners[0]).count(a) else [a, *corners[::-1], b]
         leave, _ = _unit(pts[chain[0]], pts[chain[1]])
         arrive, _ = _unit(pts[chain[-2]], pts[chain[-1]])
+        if any([u, v] not in edges and [v, u] not in edges for u, v in zip(chain, chain[1:])):
+            return None  # a link is a curve already
         if kind == "zigzag" and leave != arrive:
             return None  # a U or a staircase's turn: not an S-bend
         if kind == "corner":
