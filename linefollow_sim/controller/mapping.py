@@ -272,8 +272,8 @@ class MappingNavigator(Navigator):
         The displacement is turned into the map frame as a curve's is (the frame where the
         robot was half-way along), once three straight segments have taught the frame's
         fit, or without a turn since the last (before, a quarter turn's error, 3 degrees
-        with a wheel base 3 % off, puts a 1.1 m straight 7.8 cm to the side: every segment
-        keeps the paper's rule then). A
+        with a wheel base 3 % off, puts a 1 m straight up to 8.5 cm to the side: every
+        segment keeps the paper's rule then; scripts/side_steps.py measures). A
         straight segment ends a few centimetres to the side at most (the frame's error
         times its length, the point's side offset): right-angle mazes stay under the
         threshold, and their segments keep the paper's rule."""
