@@ -56,6 +56,13 @@ class MappingParams(Params):
     be: the maze format's minimum). ``loop_closure``: when a new edge reaches a known point, every
     coordinate is re-solved by least squares over all measured edge vectors (the drift
     spread round the loop instead of left at the point where it closed).
+
+    ``max_points``: the firmware bounds its own map. A new point beyond the budget ends the
+    mapping ``goal_not_found`` with a reason that names the budget (a maze too large for
+    the robot, or a map run away by misread points). The default, 250: the generated
+    106-point maze of docs/hardware.md peaks at 77.1 kB of MicroPython heap with records
+    off, map included; scaled linearly (an upper bound: not all of it grows with the map)
+    250 points stay under 182 kB, within the RP2040's 190 kB.
     """
 
     FIELDS = (
@@ -92,6 +99,15 @@ class MappingParams(Params):
             "after mapping: put back on the start, or drive back by the map",
             choices=("place", "drive"),
         ),
+        Param(
+            "max_points",
+            250,
+            "",
+            "the map's point budget: a mapping that would need more stops goal_not_found "
+            "(the robot's heap holds about this many, with room to plan)",
+            lo=2,
+            hi=100_000,
+        ),
     )
     tolerance_m: float
     objective: str
@@ -99,13 +115,19 @@ class MappingParams(Params):
     point_separation_m: float
     loop_closure: bool
     return_to_start: str
+    max_points: int
 
 
 FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted over
 MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
 RIDGE = 0.01  # the fit's pull of both rates towards 0 (per unit weight)
+QUARTER = math.pi / 2
 QUARTERS = {0: 0, 1: 1, 2: 2, 3: -1}  # a change of absolute direction as quarter turns
+# A segment with no net turn that ends this far to the side of the line it left along (or
+# this share of its length, on long ones) is an S-bend: placed by its displacement.
+SIDE_STEP_M = 0.06
+SIDE_STEP_SHARE = 0.06
 CURVE_WEIGHT = 0.25  # loop closure: a curve's dead-reckoned displacement against a straight
 
 
@@ -114,6 +136,7 @@ class MappingNavigator(Navigator):
 
     name = "mapping"
     handles_loops = True  # no exploration budget: mapping ends when every way is explored
+    probes_end_zone = True  # cross the end zone before deciding: the line may go on
 
     def __init__(self, params: MappingParams | None = None) -> None:
         self.p = params or MappingParams()
@@ -221,10 +244,19 @@ class MappingNavigator(Navigator):
         the offset between the two that the last straight segment showed (its odometry
         direction against the map direction it ran along: the encoders' heading drifts,
         the map's directions do not). The end headings only count the quarter turns: where
-        a curve runs into its point the robot is still turning when it meets it."""
-        turn = at.seg_end_heading_rad - at.seg_start_heading_rad
+        a curve runs into its point the robot is still turning when it meets it; a
+        straight the robot set off along askew (its turn stopped short) ends along the
+        line, no turn in the map's frame."""
+        # The turn: the heading it arrived with, in the map's frame, against the direction
+        # it left in (not against the heading it set off with: a turn at the last point
+        # stopped short leaves the follower to finish it on the segment).
+        end_frame = self._frame_at(at.travelled_m, self._quarters * math.pi / 2)
+        turn = at.seg_end_heading_rad - end_frame - (self.direction - 1) * math.pi / 2
+        turn = math.atan2(math.sin(turn), math.cos(turn))
         quarters = int(math.floor(turn / (math.pi / 2) + 0.5))
-        if quarters == 0 or at.segment_m <= 0.0:
+        # ... and the heading turned as much on the segment itself (the encoders alone).
+        own = at.seg_end_heading_rad - at.seg_start_heading_rad
+        if quarters == 0 or at.segment_m <= 0.0 or int(math.floor(own / QUARTER + 0.5)) != quarters:
             return None
         chord = math.sqrt(at.seg_dx_m * at.seg_dx_m + at.seg_dy_m * at.seg_dy_m)
         # The frame half-way round the curve: half its turn and half its length on.
@@ -232,6 +264,33 @@ class MappingNavigator(Navigator):
         frame = self._frame_at(at.travelled_m - 0.5 * at.segment_m, mid_rad)
         angle = math.atan2(at.seg_dy_m, at.seg_dx_m) - frame
         return quarters, (chord * math.cos(angle), chord * math.sin(angle))
+
+    def _side_step(self, at: Arrival) -> tuple | None:
+        """(0, displacement in the map frame) when a segment with no net turn ended more
+        than ``SIDE_STEP_M`` to the side of the line it left along (an S-bend), else None.
+
+        The displacement is turned into the map frame as a curve's is (the frame where the
+        robot was half-way along), once three straight segments have taught the frame's
+        fit, or without a turn since the last (before, a quarter turn's error, 3 degrees
+        with a wheel base 3 % off, puts a 1 m straight up to 8.5 cm to the side: every
+        segment keeps the paper's rule then; scripts/side_steps.py measures). A
+        straight segment ends a few centimetres to the side at most (the frame's error
+        times its length, the point's side offset): right-angle mazes stay under the
+        threshold, and their segments keep the paper's rule."""
+        frames = self._frames
+        if at.segment_m <= 0.0 or not frames:
+            return None
+        if len(frames) < 3 and frames[-1][1] != self._quarters * QUARTER:
+            return None  # turned since the last straight, and too few to fit the turn error
+        frame = self._frame_at(at.travelled_m - 0.5 * at.segment_m, self._quarters * math.pi / 2)
+        chord = math.sqrt(at.seg_dx_m * at.seg_dx_m + at.seg_dy_m * at.seg_dy_m)
+        angle = math.atan2(at.seg_dy_m, at.seg_dx_m) - frame
+        vx, vy = chord * math.cos(angle), chord * math.sin(angle)
+        ux, uy = UNIT[self.direction]
+        side = ux * vy - uy * vx  # to the left of the direction the segment left in
+        if abs(side) <= max(SIDE_STEP_M, SIDE_STEP_SHARE * at.segment_m):
+            return None
+        return 0, (vx, vy)
 
     def _learn_frame(self, at: Arrival, direction: int) -> None:
         """The odometry frame's offset from the map's, from a straight segment's travel
@@ -295,8 +354,13 @@ class MappingNavigator(Navigator):
         curve = self._curve(at)
         leave = self.direction  # the direction the segment left prev in
         if curve is None:
+            curve = self._side_step(at)
+        if curve is None:
             coord = (px + at.segment_m * dx, py + at.segment_m * dy)
             self._learn_frame(at, leave)
+        elif curve[0] == 0:  # an S-bend: a sideways step, no net turn
+            vx, vy = curve[1]
+            coord = (px + vx, py + vy)
         else:
             quarters, (vx, vy) = curve
             coord = (px + vx, py + vy)
@@ -314,6 +378,15 @@ class MappingNavigator(Navigator):
         if n is not None and known is None:
             kx, ky = self.coordinate[n]
             closes_loop = length(coord[0] - kx, coord[1] - ky) > 0.002
+        if n is None and self.total_points >= self.p.max_points:
+            # Out of memory for the map: stop, and say so, rather than let the heap fail.
+            self.finished = True
+            self.failure = GOAL_NOT_FOUND
+            self.failure_reason = (
+                f"the map reached its budget of {self.p.max_points} points "
+                "(mapping.max_points) before every way was explored"
+            )
+            return -1
         if n is None:
             n = self.total_points
             self.coordinate.append(coord)
@@ -399,6 +472,8 @@ class MappingNavigator(Navigator):
         if self._plan is not None:
             return self._follow_plan(ways, at)
         n = self._arrive(ways, at)
+        if n < 0:
+            return STOP_HERE  # over the point budget (failure set)
         if self._route and self._route[0] == n and len(self._route) > 1:
             # On a trip along known edges: on to the next point of the route.
             self._route.pop(0)

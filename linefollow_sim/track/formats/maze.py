@@ -8,7 +8,8 @@ Rules, in the order they are checked: known keys only, every number finite and i
 points are [x, y] numbers within a kilometre and distinct; edges join two known points,
 once, along an axis; edges cross or touch only at a shared point, a point lies on no edge
 it does not end, tapes stay twice their width apart; no two edges leave a point the same
-way, no point joins two edges in a straight line; start and goal are different dead ends;
+way, no point joins two edges in a straight line; start and goal are different dead ends
+(the goal may instead lie in the middle of a straight line: a pass-through end zone);
 every point is connected to the start; the end zone holds only the goal's own edge; every
 edge is at least ``MIN_EDGE_CM`` long and any two points at least ``MIN_SEPARATION_CM``
 apart (the robot tells points apart by where they are: closer ones merge in its map).
@@ -214,7 +215,10 @@ def _check_directions(
     adjacency: dict[str, list[str]],
     curves: dict[tuple[str, str], tuple[int, int]] | None = None,
     straight_ok: bool = False,
+    goal: str | None = None,
 ) -> None:
+    """No two edges leave a point the same way; no point but a pass-through goal (its end
+    zone makes it visible) joins two edges in a straight line."""
     curves = curves or {}
     for p, nbrs in adjacency.items():
         x, y = points[p]
@@ -227,10 +231,16 @@ def _check_directions(
                     "in the same direction"
                 )
             dirs[way] = n
-        if not straight_ok and len(dirs) == 2 and (set(dirs) == {1, 3} or set(dirs) == {2, 4}):
+        straight = len(dirs) == 2 and (set(dirs) == {1, 3} or set(dirs) == {2, 4})
+        if straight and not straight_ok and p != goal:
             raise MazeFormatError(
                 f"{where}: point '{p}' joins two edges in a straight line; a robot cannot see it "
                 "(merge the edges, or add a branch)"
+            )
+        if p == goal and not straight_ok and len(dirs) == 2 and not straight:
+            raise MazeFormatError(
+                f"{where}: goal point '{p}' has two edges at an angle; a goal is a dead end "
+                "or lies in the middle of a straight line (a pass-through end zone)"
             )
 
 
@@ -374,9 +384,12 @@ def _check_start_goal(
         p = data[role]
         if not isinstance(p, str) or p not in points:
             raise MazeFormatError(f"{where}: '{role}' names unknown point {p!r}")
+        if role == "goal" and len(adjacency[p]) == 2:
+            continue  # a pass-through end zone; its line is checked with the directions
         if len(adjacency[p]) != 1:
+            also = " or in the middle of a straight line (two edges)" if role == "goal" else ""
             raise MazeFormatError(
-                f"{where}: {role} point '{p}' must be a dead end (one edge), "
+                f"{where}: {role} point '{p}' must be a dead end (one edge){also}, "
                 f"it has {len(adjacency[p])}"
             )
     if data["start"] == data["goal"]:
@@ -408,6 +421,20 @@ def _check_end_zone(
     measured along its tape, not its bounding box)."""
     half = opts["end_zone_size"] / 2
     gx, gy = points[goal]
+    through = [e for e in edges if goal in e]
+    if len(through) == 2:
+        # A pass-through zone: the robot crosses it to look for the line on its far side,
+        # then follows that line on; it needs a shortest edge's worth of it past the zone.
+        for a, b in through:
+            other = b if a == goal else a
+            d = math.hypot(points[other][0] - gx, points[other][1] - gy)
+            if d < half + MIN_EDGE_CM - _EPS_CM:
+                raise MazeFormatError(
+                    f"{where}: edge {a}-{b} through the end zone at goal '{goal}' is "
+                    f"{d:.1f} cm long; a pass-through goal's edges must be at least "
+                    f"{half + MIN_EDGE_CM:g} cm (half the zone and the {MIN_EDGE_CM:g} cm "
+                    "shortest edge)"
+                )
     lo, hi = (gx - half, gy - half), (gx + half, gy + half)
     width = opts["line_width"]
     lines = _curve_lines(points, curves or {}, width / 2)
@@ -517,7 +544,7 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
     # A contest floor (one with a start box) is followed, not mapped: its line may run
     # straight on through a point (a straight into a curve, a curve into the next).
     contest = any(isinstance(b, dict) and b.get("role") == "start" for b in data.get("boxes", []))
-    _check_directions(where, points, adjacency, curves, contest)
+    _check_directions(where, points, adjacency, curves, contest, data["goal"])
     _check_start_goal(where, data, points, adjacency)
     if not any(isinstance(b, dict) and b.get("role") == "stop" for b in data.get("boxes", [])):
         # (a stop box takes the end zone's place: no square is drawn at the goal)
