@@ -167,8 +167,26 @@ def make_meter(
     """The run's off-line meter (its reach: the true chassis' half width; its limit where
     the track is :func:`judged`) and the chassis outline it was sized from."""
     outline = chassis_outline(world)
+    box = maze.stop_box
+    if box is not None:
+        fits_box(box, outline, maze.source)
     limit = OFF_LINE_LIMIT_S if judged(maze) else None
     return OffLineMeter(maze, floor, tick_s, outline[2], limit), outline
+
+
+def fits_box(box: Any, outline: tuple[float, float, float], source: str) -> None:
+    """Refuse (an input error naming the file) a stop box the chassis outline (front_m,
+    rear_m, half_width_m) fits in no way round: no run could end well in it."""
+    length, width = outline[0] + outline[1], 2 * outline[2]
+    big, small = max(box.length_m, box.width_m), min(box.length_m, box.width_m)
+    if max(length, width) > big or min(length, width) > small:
+        from linefollow_sim.errors import MazeFormatError
+
+        raise MazeFormatError(
+            f"{source}: 'boxes': the stop box ({box.width_m * 100:g} x {box.length_m * 100:g} "
+            f"cm) cannot hold the robot's chassis ({width * 100:.1f} x {length * 100:.1f} cm, "
+            "from its robot file): no run could stop in it"
+        )
 
 
 def judge_stop(

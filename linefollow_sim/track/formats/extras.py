@@ -53,15 +53,11 @@ def _pair(v: Any, where: str, key: str) -> Point:
     return _num(v[0], where, f"{key}[0]"), _num(v[1], where, f"{key}[1]")
 
 
-def boxes_from(
-    data: dict[str, Any],
-    where: str,
-    floor_cm: tuple[float, float, float, float],
-    line_width_cm: float,
-    floor_text: str,
-) -> tuple[Box, ...]:
-    """The file's ``[[boxes]]``, checked, in m; each box with its outline's tape must lie
-    within ``floor_cm`` (x0, y0, x1, y1), which ``floor_text`` names in an error."""
+def box_roles(data: dict[str, Any], where: str) -> list[str]:
+    """The roles of the file's ``[[boxes]]``, in order, after checking the array's shape
+    (an array of at most two tables, each with a known role, one of each at most): a
+    floor's kind (a start box makes it a contest floor) is read from them before its
+    line is checked."""
     raw = data.get("boxes", [])
     if not isinstance(raw, list):
         raise MazeFormatError(f"{where}: 'boxes' must be an array of tables ([[boxes]])")
@@ -69,7 +65,7 @@ def boxes_from(
         raise MazeFormatError(
             f"{where}: 'boxes' has {len(raw)} boxes; at most {len(ROLES)} (one start, one stop)"
         )
-    out: list[Box] = []
+    roles: list[str] = []
     for i, b in enumerate(raw):
         key = f"boxes[{i}]"
         if not isinstance(b, dict):
@@ -81,10 +77,30 @@ def boxes_from(
         if missing:
             raise MazeFormatError(f"{where}: '{key}' needs {', '.join(missing)}")
         role = b["role"]
-        if role not in ROLES:
+        if not isinstance(role, str) or role not in ROLES:
             raise MazeFormatError(f"{where}: '{key}.role' must be start or stop, got {role!r:.40}")
-        if any(o.role == role for o in out):
+        if role in roles:
             raise MazeFormatError(f"{where}: '{key}': a second {role} box (one of each at most)")
+        roles.append(role)
+    return roles
+
+
+def boxes_from(
+    data: dict[str, Any],
+    where: str,
+    floor_cm: tuple[float, float, float, float],
+    line_width_cm: float,
+    floor_text: str,
+    start_cm: Point | None = None,
+) -> tuple[Box, ...]:
+    """The file's ``[[boxes]]``, checked, in m; each box with its outline's tape must lie
+    within ``floor_cm`` (x0, y0, x1, y1), which ``floor_text`` names in an error; the
+    start box must hold ``start_cm`` (the start, when given), and the boxes must not
+    overlap (their outlines' tape included)."""
+    roles = box_roles(data, where)
+    out: list[Box] = []
+    for i, (b, role) in enumerate(zip(data.get("boxes", []), roles)):
+        key = f"boxes[{i}]"
         cx, cy = _pair(b["centre"], where, f"{key}.centre")
         w, length = _pair(b["size"], where, f"{key}.size")
         for label, v in (("size[0]", w), ("size[1]", length)):
@@ -106,8 +122,68 @@ def boxes_from(
                 f"reaches ({x0:.1f}, {y0:.1f})-({x1:.1f}, {y1:.1f}) cm: off the floor "
                 f"({floor_text})"
             )
+        if role == START and start_cm is not None and not box.contains(*(v * cm for v in start_cm)):
+            raise MazeFormatError(
+                f"{where}: '{key}' (start box at ({cx:g}, {cy:g}) cm, {w:g} x {length:g} cm) "
+                f"does not hold the start ({start_cm[0]:g}, {start_cm[1]:g}) cm: the robot "
+                "starts inside its start box"
+            )
+        grow = line_width_cm * cm / 2
+        if out and overlap(out[0], box, grow):
+            raise MazeFormatError(
+                f"{where}: '{key}' ({role} box at ({cx:g}, {cy:g}) cm) and 'boxes[0]' (the "
+                f"{out[0].role} box) overlap, their outlines' tape included: keep them apart"
+            )
         out.append(box)
     return tuple(out)
+
+
+def overlap(a: Box, b: Box, grow_m: float) -> bool:
+    """Whether two boxes, each grown by ``grow_m``, overlap (or touch): no side of either
+    separates them (the separating axis test for two rectangles)."""
+    ca, cb = a.corners(grow_m), b.corners(grow_m)
+    for box in (a, b):
+        for ux, uy in (
+            (math.cos(box.heading_rad), math.sin(box.heading_rad)),
+            (-math.sin(box.heading_rad), math.cos(box.heading_rad)),
+        ):
+            pa = [x * ux + y * uy for x, y in ca]
+            pb = [x * ux + y * uy for x, y in cb]
+            if max(pa) < min(pb) or max(pb) < min(pa):
+                return False
+    return True
+
+
+def holds_line(box: Box, polylines: list[list[Point]], step_m: float = 0.005) -> bool:
+    """Whether some of the line (``polylines``, m) runs inside ``box``: each segment
+    looked at every ``step_m`` (a bounded count: the floor is bounded)."""
+    for line in polylines:
+        for (xa, ya), (xb, yb) in zip(line, line[1:]):
+            n = max(1, math.ceil(math.hypot(xb - xa, yb - ya) / step_m))
+            for k in range(n + 1):
+                if box.contains(xa + (xb - xa) * k / n, ya + (yb - ya) * k / n):
+                    return True
+    return False
+
+
+def gaps_apart(gaps: list[tuple[str, str, float, float]], where: str) -> None:
+    """Refuse two gaps (``gaps[i]``: a, b, from_m, length_m along the edge's own way) that
+    overlap or touch on an edge: together they would be one longer stretch without tape
+    than a gap may be."""
+    by_edge: dict[tuple[str, str], list[tuple[float, float, int]]] = {}
+    for i, (a, b, at, length) in enumerate(gaps):
+        by_edge.setdefault((a, b), []).append((at, at + length, i))
+    for (a, b), spans in by_edge.items():
+        spans.sort()
+        for (s0, e0, i), (s1, e1, j) in zip(spans, spans[1:]):
+            if s1 <= e0 + 1e-9:
+                first, second = sorted((i, j))
+                raise MazeFormatError(
+                    f"{where}: 'gaps[{second}]' and 'gaps[{first}]' overlap or touch on edge "
+                    f"{a}-{b} ({s0 * 100:g}-{e0 * 100:g} and {s1 * 100:g}-{e1 * 100:g} cm from "
+                    f"{a}): together {(max(e0, e1) - s0) * 100:g} cm without tape; keep gaps "
+                    f"apart (each at most {MAX_GAP_CM:g} cm)"
+                )
 
 
 def gaps_from(

@@ -258,7 +258,12 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
         boxes = find_boxes(tape, mm, lw, (sx, sy, math.radians(sdeg)), where)
     else:
         boxes = boxes_from(
-            data, where, (0.0, 0.0, w_cm, h_cm), 0.0, f"the image: 0-{w_cm:g} x 0-{h_cm:g} cm"
+            data,
+            where,
+            (0.0, 0.0, w_cm, h_cm),
+            0.0,
+            f"the image: 0-{w_cm:g} x 0-{h_cm:g} cm",
+            (sx, sy),
         )
     if not laps and zone <= 0 and not any(b.role == "stop" for b in boxes):
         raise MazeFormatError(f"{where}: no end zone and no laps: a run could never finish")

@@ -516,10 +516,12 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
         adjacency[b].append(a)
     # A contest floor (one with a start box) is followed, not mapped: its line may run
     # straight on through a point (a straight into a curve, a curve into the next).
-    contest = any(isinstance(b, dict) and b.get("role") == "start" for b in data.get("boxes", []))
-    _check_directions(where, points, adjacency, curves, contest)
+    from linefollow_sim.track.formats.extras import box_roles
+
+    roles = box_roles(data, where)  # its shape checked first: it sets the floor's kind
+    _check_directions(where, points, adjacency, curves, "start" in roles)
     _check_start_goal(where, data, points, adjacency)
-    if not any(isinstance(b, dict) and b.get("role") == "stop" for b in data.get("boxes", [])):
+    if "stop" not in roles:
         # (a stop box takes the end zone's place: no square is drawn at the goal)
         _check_end_zone(where, points, edges, data["goal"], opts, curves)
     _check_lengths(where, points, edges, curves)
@@ -563,7 +565,9 @@ def _with_extras(
         FLOOR_MARGIN_CM,
         boxes_from,
         decoys_from,
+        gaps_apart,
         gaps_from,
+        holds_line,
     )
 
     margin = FLOOR_MARGIN_CM
@@ -581,11 +585,18 @@ def _with_extras(
             at = lengths[(a, b)] / 100 - at - length
             a, b = b, a
         gaps.append((a, b, at, length))
+    gaps_apart(gaps, where)
+    boxes = boxes_from(data, where, floor, line_cm, text, points[maze.start])
+    stop = next((i for i, b in enumerate(boxes) if b.role == "stop"), None)
+    if stop is not None and not holds_line(
+        boxes[stop], [maze.edge_polyline(a, b) for a, b in maze.edges]
+    ):
+        raise MazeFormatError(
+            f"{where}: 'boxes[{stop}]' (the stop box) holds none of the line: the robot "
+            "follows the line into its stop box"
+        )
     return dataclasses.replace(
-        maze,
-        boxes=boxes_from(data, where, floor, line_cm, text),
-        gaps=tuple(gaps),
-        decoys=decoys_from(data, where, floor),
+        maze, boxes=boxes, gaps=tuple(gaps), decoys=decoys_from(data, where, floor)
     )
 
 

@@ -1,0 +1,109 @@
+"""A reviewer's contest floors: malformed or contradictory boxes and gaps refused at load
+(an input error naming the file and the key, never a traceback), and a stop box too small
+for the robot refused before the run."""
+
+from __future__ import annotations
+
+import tomllib
+
+import pytest
+
+from linefollow_sim.cli import main
+from linefollow_sim.errors import MazeFormatError
+from linefollow_sim.track import maze_from_mapping
+from tests.conftest import MAZES
+from tests.test_contest import SMALL
+
+START = 'role = "start"\ncentre = [20, 30]'
+STOP = 'role = "stop"\ncentre = [130, 30]'
+
+
+def text(start: str = START, stop: str = STOP, extra: str = "") -> str:
+    out = SMALL.format(extra=extra, stop_heading=0)
+    return out.replace(START, start).replace(STOP, stop)
+
+
+def load(t: str):
+    return maze_from_mapping(tomllib.loads(t), "bad.toml")
+
+
+def contest() -> dict:
+    return tomllib.loads((MAZES / "contest" / "contest_19mm.toml").read_text())
+
+
+@pytest.mark.parametrize(
+    "boxes, key",
+    [
+        (3, "'boxes' must be an array"),
+        ("find", "'boxes' must be an array"),
+        ([1, 2], "'boxes[0]' must be a table"),
+        (
+            [{"role": ["start"], "centre": [20, 30], "size": [25, 40]}],
+            "'boxes[0].role' must be start or stop",
+        ),
+        ("stops", "a second stop box"),
+    ],
+)
+def test_boxes_are_checked_before_the_line_s_shape(boxes, key):
+    # The contest floor's line runs straight through points, which only a floor with a
+    # start box may: a bad box must be named, not the line's shape (nor a traceback).
+    data = contest()
+    data["boxes"] = [data["boxes"][1], data["boxes"][1]] if boxes == "stops" else boxes
+    with pytest.raises(MazeFormatError) as err:
+        maze_from_mapping(data, "bad.toml")
+    assert "bad.toml" in str(err.value) and key in str(err.value)
+
+
+def test_a_start_box_must_hold_the_start():
+    with pytest.raises(MazeFormatError) as err:
+        load(text(start='role = "start"\ncentre = [70, 30]'))
+    assert "'boxes[0]'" in str(err.value) and "start" in str(err.value)
+
+
+@pytest.mark.parametrize("centre", ["[20, 30]", "[40, 30]", "[60, 30]"])  # [60, 30]: an edge shared
+def test_boxes_must_not_overlap(centre):
+    with pytest.raises(MazeFormatError) as err:
+        load(text(stop=f'role = "stop"\ncentre = {centre}'))
+    assert "'boxes[1]'" in str(err.value) and "overlap" in str(err.value)
+
+
+def test_the_stop_box_must_hold_some_of_the_line():
+    data = contest()
+    data["boxes"][1]["centre"] = [440, 140]  # on the floor, 90 cm from the line's end
+    with pytest.raises(MazeFormatError) as err:
+        maze_from_mapping(data, "bad.toml")
+    assert "'boxes[1]'" in str(err.value) and "line" in str(err.value)
+
+
+@pytest.mark.parametrize(
+    "gaps",
+    [
+        '[["S", "T", 40, 4], ["S", "T", 42, 4]]',  # overlapping
+        '[["S", "T", 40, 4], ["S", "T", 40, 4]]',  # the same gap twice
+        '[["S", "T", 40, 20], ["S", "T", 60, 20]]',  # end to end: 40 cm without tape
+        '[["S", "T", 40, 4], ["T", "S", 86, 4]]',  # the other way round: 86-90 from T
+    ],
+)
+def test_gaps_on_an_edge_must_not_overlap_or_touch(gaps):
+    with pytest.raises(MazeFormatError) as err:
+        load(text(extra=f"gaps = {gaps}"))
+    assert "'gaps[1]'" in str(err.value) and "gaps[0]" in str(err.value)
+
+
+def test_gaps_apart_on_an_edge_load():
+    maze = load(text(extra='gaps = [["S", "T", 40, 4], ["T", "S", 40, 4]]'))
+    assert len(maze.gaps) == 2
+
+
+def test_a_stop_box_smaller_than_the_robot_exits_2_before_the_run(tmp_path, capsys):
+    path = tmp_path / "tiny.toml"
+    path.write_text(
+        text(stop='role = "stop"\ncentre = [135, 30]').replace(
+            "size = [25, 40]\nheading = 0\n[points]", "size = [6, 8]\nheading = 0\n[points]"
+        )
+    )
+    out = tmp_path / "r"
+    assert main(["run", str(path), "--algorithm", "follow", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and "stop box" in err and "chassis" in err
+    assert "Traceback" not in err
