@@ -107,3 +107,15 @@ def test_a_stop_box_smaller_than_the_robot_exits_2_before_the_run(tmp_path, caps
     err = capsys.readouterr().err
     assert str(path) in err and "stop box" in err and "chassis" in err
     assert "Traceback" not in err
+
+
+def test_the_follow_mode_is_done_only_once_the_wheels_stand_still():
+    # Seed 21, the bang-bang follower: the firmware was done while its speed window still
+    # read under 0.02 m/s and the true robot moved at 0.021: wrong_stop in the stop box.
+    from linefollow_sim.track import load_maze
+    from tests.conftest import run_builtin
+
+    maze = load_maze(MAZES / "contest" / "contest_25mm.toml")
+    result = run_builtin(maze, 21, algorithm="follow", follower="bangbang")
+    assert result.status == "ok", result.reason
+    assert result.stop_box["speed_mps"] < 0.01

@@ -197,7 +197,10 @@ class ContestPhase(Phase):
         c = m.p.contest
         odo = m.odo
         if self.stop_at is not None and s >= self.stop_at:
-            if abs(m.speed.mps) > m.p.stopped_mps:
+            # Done only once no wheel has turned a count over the speed window: the
+            # window lags the wheels, and the stop box is judged by the true speed
+            # against the same stopped_mps (it saw 0.021 m/s when done at 0.02).
+            if abs(m.speed.mps) > m.p.stopped_mps / 2:
                 return STOP
             m.status = FINISHED
             m.go("done")
