@@ -99,6 +99,7 @@ class ContestPhase(Phase):
         self.track = 0.0  # the line's last position across the array, m, left +
         self.gap_from: float | None = None  # distance where the array lost the line
         self.dark_from: float | None = None  # distance where the whole array went dark
+        self.dark_full = False  # ... and whether every sensor was dark at once since
         self.edges = 0  # box edges crossed
         self.stop_at: float | None = None  # stop once the encoders have driven this far
         self.lost_gaps = 0
@@ -231,7 +232,9 @@ class ContestPhase(Phase):
         if self._edge(m, mask):  # a box edge, or a filled box: hold the heading
             if self.dark_from is None:
                 self.dark_from = m.edge_s
+                self.dark_full = False
                 m.axis.hold(s, odo.rotation_rad)
+            self.dark_full = self.dark_full or mask == m.all_sensors
             dark_from = self.dark_from
             if self.stop_at is None and s - dark_from > c.edge_max_m:
                 # A wide dark area: a filled stop box (or an end zone), whose far side
@@ -240,7 +243,10 @@ class ContestPhase(Phase):
                 self.stop_at = dark_from + lead
             return m.hold_axis(c.duty)
         if self.dark_from is not None:
-            if s - self.dark_from <= c.edge_max_m and self.stop_at is None:
+            # A box edge darkens the whole array at some point (met askew, one end
+            # first): all but an end sensor throughout is a wide line with a stub at
+            # that end (a 19 mm line covers three of the 3pi+'s five sensors).
+            if s - self.dark_from <= c.edge_max_m and self.stop_at is None and self.dark_full:
                 self.edges += 1
                 if self.edges > c.start_edges:
                     self._stop_box(m, self.dark_from)
