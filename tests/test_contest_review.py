@@ -134,3 +134,10 @@ def test_a_stub_at_the_3pi_s_outer_sensor_is_no_box_edge():
     result = run_builtin(maze, 0, robot, algorithm="follow")
     assert result.status == "ok", result.reason
     assert result.firmware["follow"]["box_edges"] == 2
+
+
+def test_check_does_not_offer_the_maze_algorithms_on_a_contest_floor(capsys):
+    assert main(["check", str(MAZES / "contest" / "contest_19mm.toml")]) == 0
+    out = capsys.readouterr().out
+    assert "all apply" not in out and "end zone" not in out
+    assert "goal T (the stop box)" in out and "for --algorithm follow, not the maze" in out

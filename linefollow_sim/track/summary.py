@@ -111,20 +111,24 @@ def _format(s: dict[str, Any]) -> str:
         )
     k = s["kinds"]
     e = s["smallest_edge"]
+    roles = [b["role"] for b in s.get("boxes", [])]
+    zone = "the stop box" if "stop" in roles else f"end zone {s['end_zone_cm']:g} cm"
+    solvers = (
+        "in Section II's class (loop-free): preference, hand rules and mapping all apply"
+        if s["section_ii_class"]
+        else "outside Section II's class (it has loops): use --algorithm mapping"
+    )
+    if "start" in roles:  # the maze algorithms read a box edge as a junction
+        solvers = "a contest floor: for --algorithm follow, not the maze algorithms"
     lines = [
         f"{s['file']}: ok, maze {s['name']!r}",
         f"  {s['points']} points, {s['edges']} edges, {s['tape_cm']:g} cm of tape, "
         f"{s['size_cm'][0]:g} x {s['size_cm'][1]:g} cm",
         f"  junctions: {s['junctions']} ({k['t']} T, {k['cross']} cross); {k['corner']} corners, "
         f"{k['dead_end']} dead ends",
-        f"  start {s['start']}, goal {s['goal']} (end zone {s['end_zone_cm']:g} cm); shortest "
+        f"  start {s['start']}, goal {s['goal']} ({zone}); shortest "
         f"path {s['shortest_path_cm']:g} cm",
         f"  smallest edge {e['cm']:g} cm ({e['from']}-{e['to']}); line {s['line_width_cm']:g} cm",
-        f"  loops: {s['loops']}; "
-        + (
-            "in Section II's class (loop-free): preference, hand rules and mapping all apply"
-            if s["section_ii_class"]
-            else "outside Section II's class (it has loops): use --algorithm mapping"
-        ),
+        f"  loops: {s['loops']}; {solvers}",
     ]
     return "\n".join(lines)
