@@ -236,8 +236,15 @@ def build_spec(options: RunOptions) -> RunSpec:
 
 def check_algorithm_fits(maze: Maze, firmware: FirmwareSpec) -> None:
     """The built-in race needs a circuit (a track with ``laps``): refused on anything else,
-    where it could never finish."""
-    if firmware.builtin and firmware.mission_params().algorithm == "race" and not maze.laps:
+    where it could never finish; and a contest floor (a start box) needs the follow mode:
+    the maze algorithms read its box edges as junctions."""
+    algorithm = firmware.mission_params().algorithm if firmware.builtin else None
+    if algorithm not in (None, "follow") and maze.box("start") is not None:
+        raise ParamsError(
+            f"{maze.source}: a contest floor (a start box): --algorithm {algorithm} reads its "
+            "box edges as junctions and cannot follow it; use --algorithm follow"
+        )
+    if algorithm == "race" and not maze.laps:
         raise ParamsError(
             f"{maze.source}: --algorithm race needs a race circuit (a track file with "
             "'laps'); this one has none: use mapping, preference, left-hand or right-hand"
