@@ -152,3 +152,16 @@ def test_the_maze_algorithms_are_refused_on_a_contest_floor(algorithm, tmp_path,
     err = capsys.readouterr().err
     assert "contest_19mm.toml" in err and "use --algorithm follow" in err
     assert not (tmp_path / "r" / "report.json").exists()
+
+
+def test_the_stop_box_line_test_is_exact_and_one_step_a_segment():
+    from linefollow_sim.track.boxes import Box
+    from linefollow_sim.track.formats.extras import holds_line
+
+    box = Box("stop", 0.0, 0.0, 0.25, 0.40, 0.5)
+    across = [[(-500.0, -0.1), (500.0, 0.1)]]  # 1 km, both ends far outside
+    beside = [[(-500.0, 0.5), (500.0, 0.5)]]
+    corner = box.corners()[2]
+    grazing = [[(corner[0] - 1.0, corner[1] + 1e-9), (corner[0] + 1.0, corner[1] + 1e-9)]]
+    assert holds_line(box, across) and not holds_line(box, beside)
+    assert not holds_line(box, grazing)

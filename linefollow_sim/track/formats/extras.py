@@ -154,15 +154,32 @@ def overlap(a: Box, b: Box, grow_m: float) -> bool:
     return True
 
 
-def holds_line(box: Box, polylines: list[list[Point]], step_m: float = 0.005) -> bool:
+def holds_line(box: Box, polylines: list[list[Point]]) -> bool:
     """Whether some of the line (``polylines``, m) runs inside ``box``: each segment
-    looked at every ``step_m`` (a bounded count: the floor is bounded)."""
+    clipped to the box in its own frame (Liang-Barsky), so the cost is one test a segment
+    however long the line."""
+    ha, hw = box.length_m / 2, box.width_m / 2
     for line in polylines:
-        for (xa, ya), (xb, yb) in zip(line, line[1:]):
-            n = max(1, math.ceil(math.hypot(xb - xa, yb - ya) / step_m))
-            for k in range(n + 1):
-                if box.contains(xa + (xb - xa) * k / n, ya + (yb - ya) * k / n):
-                    return True
+        for pa, pb in zip(line, line[1:]):
+            (a0, c0), (a1, c1) = box.local(*pa), box.local(*pb)
+            lo, hi = 0.0, 1.0
+            for p, q in (
+                (a0 - a1, a0 + ha),
+                (a1 - a0, ha - a0),
+                (c0 - c1, c0 + hw),
+                (c1 - c0, hw - c0),
+            ):
+                if p == 0.0:
+                    if q < 0.0:
+                        lo, hi = 1.0, 0.0  # parallel to this side and outside it
+                    continue
+                r = q / p
+                if p < 0.0:
+                    lo = max(lo, r)
+                else:
+                    hi = min(hi, r)
+            if lo <= hi:
+                return True
     return False
 
 
