@@ -4,9 +4,10 @@ On the line (the truth, never shown to the firmware): some of the line lies with
 ``reach_m`` of the chassis centre (the axle midpoint, the body's origin), ``reach_m`` being
 the chassis' half width: the line runs under the robot, as contests judge it. The line is
 the track's graph drawn as its centre lines (gaps bridged, decoy tape and box outlines not
-counted) or, on an image track without a graph, every pixel of tape in the picture. The
-test is a look-up in a grid of ``CELL_M`` squares made once per run (the squares within
-``reach_m`` of the line), so that a tick costs a few operations.
+counted) with a maze's end zone square, or, on an image track without a graph, every
+pixel of tape in the picture. The test is a look-up in a grid of ``CELL_M`` squares made
+once per run (the squares within ``reach_m`` of the line), so that a tick costs a few
+operations.
 
 :class:`OffLineMeter` is fed every control tick (like the race judge) and counts the time
 and the true distance driven off the line, and the longest spell. Where the track is
@@ -51,6 +52,14 @@ def near_line_grid(maze: Maze, floor: Floor, reach_m: float) -> np.ndarray:
             pts = np.asarray(maze.edge_polyline(a, b), dtype=np.float64)
             px = np.stack(((pts[:, 0] - x0) / CELL_M, (y1 - pts[:, 1]) / CELL_M), axis=1)
             cv2.polylines(line, [np.round(px * 16).astype(np.int32)], False, 1, 1, cv2.LINE_8, 4)
+        if maze.end_zone_size_m > 0 and maze.stop_box is None:
+            # The end zone is a painted square of tape: a robot over it is on the line
+            # (the explorer crosses it to see whether the line goes on past the goal).
+            gx, gy = maze.points[maze.goal]
+            h = maze.end_zone_size_m / 2
+            c0, c1 = int((gx - h - x0) / CELL_M), int((gx + h - x0) / CELL_M)
+            r0, r1 = int((y1 - gy - h) / CELL_M), int((y1 - gy + h) / CELL_M)
+            line[max(0, r0) : max(0, r1 + 1), max(0, c0) : max(0, c1 + 1)] = 1
     else:
         k = max(1, round(CELL_M / floor.resolution_m))
         cov = floor.coverage > 127
