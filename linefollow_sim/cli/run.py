@@ -213,7 +213,7 @@ def summary_line(report: dict[str, Any], out: Path) -> str:
             best += f" ({ratio:.2f} x the limit of {limit['limit_lap_s']:.2f} s)"
         parts.append(
             f"race: {race['laps_done']} of {race['laps']} laps{times}{best}, "
-            f"{race['off_track_s']:.2f} s off the line"
+            f"{race['off_track_s']:.2f} s with no sensor over the tape"
         )
     off = report.get("off_line")
     if off is not None:
