@@ -1,23 +1,27 @@
 """The follow mode on the contest floors, over seeds: one row per floor.
 
-    python scripts/contest_table.py [--seeds 16] [--stubs]
+    python scripts/contest_table.py [--seeds 16] [--stubs] [--follower pid,bangbang,paper]
+        [--robot robots/ROBOT.toml] [--harsh]
 
 For each floor of mazes/contest/: how many runs ended ok (the chassis inside the stop box,
 stopped), the mean and worst course time, the most off-line time of any run, and the
 longest gap the firmware bridged (its own report, cm). ``--stubs``: a small floor with
 one 8 cm fork stub, at 20-75 degrees to either side, over 3 seeds: runs ok, stubs backed
-out of. docs/contest.md quotes both.
+out of. ``--follower`` (a comma list) gives one table per follower; ``--robot`` a robot
+file instead of the default robot; ``--harsh`` the harsh settings of docs/robustness.md
+(8 % motor mismatch, IR noise 30 counts). docs/contest.md quotes these.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 import tomllib
 from pathlib import Path
 
 from linefollow_sim.controller.mission import MissionParams
-from linefollow_sim.robot.params import RobotParams
+from linefollow_sim.robot.params import RobotParams, load_robot_params
 from linefollow_sim.sim.loop import simulate
 from linefollow_sim.spec import FirmwareSpec, RunSpec
 from linefollow_sim.track import load_maze, maze_from_mapping
@@ -64,31 +68,60 @@ def stubs() -> None:
             print(f"| {angle} deg | {name} | {ok} | {backs} |")
 
 
+def robot_for(path: str | None, harsh: bool) -> RobotParams:
+    """The robot: a robot file's or the default, with the harsh settings if asked."""
+    robot = load_robot_params(path) if path else RobotParams()
+    if harsh:
+        robot = dataclasses.replace(
+            robot,
+            motor=dataclasses.replace(robot.motor, speed_mismatch=0.08),
+            ir=dataclasses.replace(robot.ir, noise_counts=30.0),
+        )
+    return robot
+
+
+def floors(seeds: int, follower: str, robot: RobotParams) -> int:
+    """The floors' table for one follower; returns the runs ok."""
+    print(f"follower {follower}:")
+    print("| floor | ok | time, mean (worst) s | most off-line s | longest gap bridged cm |")
+    print("| --- | --- | --- | --- | --- |")
+    total = 0
+    for path in sorted(FLOORS.glob("*.toml")):
+        maze = load_maze(path)
+        firmware = FirmwareSpec("builtin", MissionParams(algorithm="follow", follower=follower))
+        ok, times, off, gaps = 0, [], 0.0, 0.0
+        for seed in range(seeds):
+            r = simulate(RunSpec(maze, robot=robot, firmware=firmware, seed=seed))
+            ok += r.status == "ok"
+            if r.status != "ok":
+                print(f"  seed {seed}: {r.status} ({r.reason})")
+            times.append(r.sim_time_s)
+            off = max(off, r.off_line["time_s"] if r.off_line else 0.0)
+            gaps = max(gaps, r.firmware.get("follow", {}).get("longest_gap_cm", 0.0))
+        total += ok
+        mean = sum(times) / len(times)
+        print(
+            f"| {path.stem} | {ok} of {seeds} | {mean:.2f} ({max(times):.2f}) | "
+            f"{off:.2f} | {gaps:.1f} |"
+        )
+    print(f"{follower}: {total} of {3 * seeds} ok")
+    return total
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=16, help="seeds 0..N-1 per floor")
     ap.add_argument("--stubs", action="store_true", help="the fork-stub table instead")
+    ap.add_argument("--follower", default="pid", help="follower(s), a comma list")
+    ap.add_argument("--robot", help="a robot file (default: the default robot)")
+    ap.add_argument("--harsh", action="store_true", help="8 %% mismatch, IR noise 30")
     args = ap.parse_args()
     if args.stubs:
         stubs()
         return
-    print("| floor | ok | time, mean (worst) s | most off-line s | longest gap bridged cm |")
-    print("| --- | --- | --- | --- | --- |")
-    for path in sorted(FLOORS.glob("*.toml")):
-        maze = load_maze(path)
-        firmware = FirmwareSpec("builtin", MissionParams(algorithm="follow"))
-        ok, times, off, gaps = 0, [], 0.0, 0.0
-        for seed in range(args.seeds):
-            r = simulate(RunSpec(maze, robot=RobotParams(), firmware=firmware, seed=seed))
-            ok += r.status == "ok"
-            times.append(r.sim_time_s)
-            off = max(off, r.off_line["time_s"] if r.off_line else 0.0)
-            gaps = max(gaps, r.firmware.get("follow", {}).get("longest_gap_cm", 0.0))
-        mean = sum(times) / len(times)
-        print(
-            f"| {path.stem} | {ok} of {args.seeds} | {mean:.2f} ({max(times):.2f}) | "
-            f"{off:.2f} | {gaps:.1f} |"
-        )
+    robot = robot_for(args.robot, args.harsh)
+    for follower in args.follower.split(","):
+        floors(args.seeds, follower, robot)
 
 
 if __name__ == "__main__":

@@ -193,3 +193,24 @@ def test_a_fork_stub_taken_is_backed_out_of():
     # Without backing out (no stub length), the same run ends lost at the stub's end.
     stuck = run_builtin(small(stub), 0, algorithm="follow", contest=ContestParams(stub_m=0.0))
     assert stuck.status == "lost"
+
+
+@pytest.mark.parametrize("follower, seed", [("bangbang", 3), ("bangbang", 4)])
+def test_a_stub_taken_on_the_contest_floor_is_backed_out_of_onto_the_line(follower, seed):
+    """The bang-bang follower takes the 15 mm floor's fork stub on these seeds. Backing
+    straight out along the stub took it past the fork, 3-8 cm beside the line, where it
+    found no tape (lost); backed out by the odometry to the line before the fork, along
+    the line's heading there, it takes the line and finishes."""
+    maze = load_maze(CONTEST / "contest_15mm.toml")
+    result = run_builtin(maze, seed, algorithm="follow", follower=follower)
+    assert result.status == "ok", result.reason
+    assert result.firmware["follow"]["stubs_backed_out"] == 1
+    # Backed out onto the line (x = 115 cm on this straight north), not beside it: where
+    # the back-out reversed deepest (the lowest y after the stub was taken), the axle is
+    # within 2 cm of it.
+    log = result.log
+    taken = result.off_line["longest_from_s"]
+    sel = (log.t_s > taken) & (log.t_s < taken + 3.0)
+    deepest = np.argmin(np.where(sel, log.y_m, np.inf))
+    assert 0.60 < log.y_m[deepest] < 0.72
+    assert abs(log.x_m[deepest] - 1.15) < 0.02, log.x_m[deepest]

@@ -21,6 +21,8 @@ junctions, no map. What the contest's floor puts in its way, and what the firmwa
   (``end_zone_size_m``) into it.
 """
 
+import math
+
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.navigation import Navigator
@@ -89,6 +91,14 @@ class FollowNavigator(Navigator):
         raise ValueError("the follow mode has no junctions to choose at")
 
 
+AIM, BACK, ALIGN, SEARCH = "aim", "back", "align", "search"  # backing out of a stub
+
+
+def _wrap(angle_rad: float) -> float:
+    """The angle within +-pi."""
+    return math.atan2(math.sin(angle_rad), math.cos(angle_rad))
+
+
 WIDE = 1e9  # _position: a run too wide to be the line (hold the heading, keep the track)
 
 
@@ -112,9 +122,14 @@ class ContestPhase(Phase):
         self.fork_side = 0  # which side it was on (+1 left)
         self.prefer = 0  # backed out of a stub: take the tape on this side (+1 left)
         self.prefer_to = 0.0  # ... until here
-        self.back_to: float | None = None  # backing up to here
+        # The odometry's (x m, y m) of the line 3 cm before the fork, and the line's
+        # heading there (rad): where a stub taken is backed out to.
+        self.fork_pose: tuple | None = None
+        self.back_stage: str | None = None  # backing out of a stub: AIM, BACK, ALIGN, SEARCH
+        self.back_dir = (0.0, 0.0)  # BACK: the way from the goal to the robot when it began
+        self.settle = False  # between the back-out's stages: wait for the wheels to stop
         self.backs = 0  # stubs backed out of
-        self.search_rad: float | None = None  # rotation where the turn to the other tape began
+        self.search_rad: float | None = None  # rotation where the back-out's turn began
 
     def _position(self, m, s: float, mask: int, offset) -> float | None:  # noqa: ANN001
         """The line's position (m, left +) from the run of dark sensors nearest its last
@@ -152,7 +167,7 @@ class ContestPhase(Phase):
             return None
         _, hi, lo, i, j = best
         if second is not None and second[0] <= 3 * window:  # two tapes: a fork, a decoy
-            self._fork(s, 1 if second[1] + second[2] > hi + lo else -1)
+            self._fork(m, s, 1 if second[1] + second[2] > hi + lo else -1)
         pitch = abs(lateral[0] - lateral[-1]) / max(1, n - 1)
         width = m.p.line_width_m
         if hi - lo > 2 * width + pitch:
@@ -168,7 +183,7 @@ class ContestPhase(Phase):
         left = abs(a - self.track) <= abs(b - self.track)
         if self.prefer:
             left = self.prefer > 0
-        self._fork(s, -1 if left else 1)
+        self._fork(m, s, -1 if left else 1)
         return a if left else b
 
     def _middle(self, m, mask: int) -> float | None:  # noqa: ANN001
@@ -180,10 +195,21 @@ class ContestPhase(Phase):
                 best = lateral[i]
         return best
 
-    def _fork(self, s: float, side: int) -> None:
-        """Other tape beside the line, on ``side`` (+1 left): where a fork began."""
+    def _fork(self, m, s: float, side: int) -> None:  # noqa: ANN001
+        """Other tape beside the line, on ``side`` (+1 left): where a fork began. A new
+        fork records where the line is (odometry), 3 cm behind the axle, and its heading:
+        the axle's offset from the line is the array's reading of it and the heading's
+        angle to the line over the array's lead (as LineAxis.side_reference reads it)."""
         if self.fork_s is None or s - self.fork_last > 0.05:
             self.fork_s = s
+            odo = m.odo
+            rot = odo.rotation_rad
+            line = m.axis.mean(s, rot)
+            side_m = -(self.track + m.g.sensor_offset_m * (rot - line))  # axle, left +
+            dx, dy = -math.sin(line), math.cos(line)  # the line's direction (odometry)
+            x = odo.x_m + side_m * dy - 0.03 * dx  # the left normal is (-dy, dx)
+            y = odo.y_m - side_m * dx - 0.03 * dy
+            self.fork_pose = (x, y, line)
         self.fork_last = s
         self.fork_side = side
 
@@ -206,27 +232,10 @@ class ContestPhase(Phase):
             m.status = FINISHED
             m.go("done")
             return STOP
-        if self.back_to is not None:  # backing out of a stub (s falls as the wheels reverse)
-            if s > self.back_to:
-                forward = m.hold_axis(0.25)
-                return Command(-forward[1], -forward[0])
-            if abs(m.speed.mps) > m.p.stopped_mps:
-                return STOP
-            # Backed out; turn towards the other tape until the array's middle is on it.
-            if self.search_rad is None:
-                self.search_rad = odo.rotation_rad
-            mid = self._middle(m, mask)
-            if mid is None or abs(mid) > 0.006:
-                if abs(odo.rotation_rad - self.search_rad) > m.p.max_search_rad:
-                    return m.fail("backed out of a fork stub and found no line beside it")
-                d = m.p.turn_slow_duty * self.prefer
-                return Command(-d, d)
-            self.back_to = None
-            self.search_rad = None
-            self.track = mid
-            self.prefer_to = s + c.stub_m + 0.05
-            m.axis.clear()
-            m.follower.reset()
+        if self.back_stage is not None:  # backing out of a stub
+            cmd = self._back_out(m, s, mask)
+            if cmd is not None:
+                return cmd
         if self.prefer and s > self.prefer_to:
             self.prefer = 0
         if self._edge(m, mask):  # a box edge, or a filled box: hold the heading
@@ -265,10 +274,13 @@ class ContestPhase(Phase):
                 m.axis.hold(s, odo.rotation_rad)
             if s - gap_from > c.gap_m and self.stop_at is None:
                 fork = self.fork_s
-                if fork is not None and gap_from - fork < c.stub_m and self.backs < 10:
+                near = fork is not None and gap_from - fork < c.stub_m
+                if near and self.fork_pose is not None and self.backs < 10:
                     # The tape ended soon after a fork: a stub was taken. Back out to
-                    # before the fork and take the other tape.
-                    self.back_to = fork - 0.03
+                    # the line before the fork and take the other tape.
+                    self.back_stage = AIM
+                    self.settle = True
+                    self.search_rad = odo.rotation_rad
                     self.prefer = self.fork_side
                     self.backs += 1
                     self.gap_from = None
@@ -290,6 +302,65 @@ class ContestPhase(Phase):
         m.axis.add(s, odo.rotation_rad, pos, odo.x_m, odo.y_m)
         left, right = m.follower.command(pos, t, odo)
         return Command(left, right)
+
+    def _back_out(self, m, s: float, mask: int) -> Command | None:  # noqa: ANN001
+        """Back out of a stub to the line 3 cm before the fork (``fork_pose``, by the
+        odometry), in stages: AIM (turn in place, the tail towards that point), BACK
+        (reverse to it, steering the tail at it), ALIGN (turn in place to the line's
+        heading there), SEARCH (turn towards the other tape until the array sees tape).
+        Backing straight along the stub would take the robot past the fork to the line's
+        side. None when back on the line."""
+        odo = m.odo
+        rot = odo.rotation_rad
+        if self.settle:
+            if abs(m.speed.mps) > m.p.stopped_mps:
+                return STOP
+            self.settle = False
+        x, y, line = self.fork_pose  # type: ignore[misc]
+        vx, vy = odo.x_m - x, odo.y_m - y  # from the goal to the axle
+        dist = math.sqrt(vx * vx + vy * vy)
+        # The heading that puts the tail towards the goal (0 when on it).
+        aim = _wrap(math.atan2(vy, vx) - math.pi / 2 - rot) if dist > 0.02 else 0.0
+        stage = self.back_stage
+        if abs(rot - self.search_rad) > 2 * m.p.max_search_rad:
+            return m.fail("backed out of a fork stub and found no line beside it")
+        turn = m.p.turn_slow_duty
+        if stage == AIM:
+            if abs(aim) > 0.05:
+                d = turn if aim > 0 else -turn
+                return Command(-d, d)
+            self.back_stage = BACK
+            self.back_dir = (vx / dist, vy / dist) if dist > 0.02 else (0.0, 0.0)
+            self.settle = True
+            return STOP
+        if stage == BACK:
+            if vx * self.back_dir[0] + vy * self.back_dir[1] > 0 and dist < 1.0:
+                u = max(-0.15, min(0.15, m.p.heading_gain_per_rad * aim))
+                return Command(-0.25 - u, -0.25 + u)
+            self.back_stage = ALIGN
+            self.settle = True
+            return STOP
+        if stage == ALIGN:
+            err = _wrap(line - rot)
+            if abs(err) > 0.03:
+                d = turn if err > 0 else -turn
+                return Command(-d, d)
+            self.back_stage = SEARCH
+            self.settle = True
+            return STOP
+        mid = self._middle(m, mask)
+        if mid is None:
+            d = turn * self.prefer
+            return Command(-d, d)
+        self.back_stage = None
+        self.search_rad = None
+        self.gap_from = None
+        self.fork_s = None
+        self.track = mid
+        self.prefer_to = s + m.p.contest.stub_m + 0.05
+        m.axis.clear()
+        m.follower.reset()
+        return None
 
     def _stop_box(self, m, edge_s: float) -> None:  # noqa: ANN001
         """The stop box's entry seen at ``edge_s`` (the array at its near edge): stop with
