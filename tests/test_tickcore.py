@@ -111,3 +111,49 @@ def test_the_python_core_runs_without_the_extension(monkeypatch):
     assert result.tick_core == "python"
     assert result.status == "ok"
     assert math.isfinite(result.distance_m)
+
+
+@needs_core
+def test_the_loops_one_call_gives_the_frame_both_cores_give(monkeypatch):
+    # drive_sense (the compiled core's tick(): advance, read, make the Frame in C) and
+    # sense_frame return what drive + sense + Frame(...) return on the Python core.
+    from linefollow_sim.controller.contract import Frame
+
+    floor = rasterise(load_maze(MAZES / "corners.toml"))
+    x0, y0, _, _ = floor.extent_m
+    seen = {}
+    for core in ("python", "compiled"):
+        w = World(
+            RobotParams(), floor, (x0 + 0.004, y0 + 0.05, 2.0), np.random.default_rng(4), core=core
+        )
+        got = [w.sense_frame(0.0, True)]
+        for i in range(200):
+            left, right = 0.6, (-0.2 if i < 100 else 0.9)
+            got.append(w.drive_sense(2, left, right, (i + 1) * 0.002, i % 7 == 0))
+        seen[core] = got
+    assert seen["compiled"] == seen["python"]
+    for *_, frame in seen["compiled"]:
+        assert type(frame) is Frame and len(frame) == 5 and type(frame.ir_raw) is tuple
+    assert [f.button for *_, f in seen["compiled"][1:8]] == [True] + [False] * 6
+    assert seen["compiled"][-1][3].t_s == 0.4
+    assert any(min(f.ir_raw) != max(f.ir_raw) for *_, f in seen["compiled"])
+
+
+@needs_core
+def test_the_core_makes_only_namedtuple_frames_from_checked_arguments():
+    from linefollow_sim.robot._tickcore import TickCore
+
+    floor = rasterise(load_maze(MAZES / "corners.toml"))
+    x0, y0, _, _ = floor.extent_m
+    w = World(RobotParams(), floor, (x0 + 0.1, y0 + 0.1, 0.0), np.random.default_rng(1))
+    core = w._core
+    assert isinstance(core, TickCore)
+    for bad in (dict, int, object):  # not a tuple subclass without members
+        with pytest.raises(TypeError, match="namedtuple"):
+            core.set_frame_type(bad)
+    with pytest.raises(TypeError, match="t_s: a float"):
+        core.frame(1, False)
+    with pytest.raises(TypeError, match="button: True or False"):
+        core.tick(2, 0.0, 0.0, 0.004, 1)
+    with pytest.raises(TypeError, match=r"tick\(n_steps"):
+        core.tick(2, 0.0, 0.0)

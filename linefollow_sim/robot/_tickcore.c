@@ -61,6 +61,7 @@ typedef struct {
     int has_noise;
     Py_ssize_t noise_i;
     PyObject *keep; /* the Python objects whose C memory the pointers above refer to */
+    PyTypeObject *frame_type; /* contract.py Frame (a namedtuple), for frame() and tick() */
     int ready;      /* __init__ completed: the pointers above are valid */
 } TickCore;
 
@@ -107,6 +108,7 @@ static void release_state(TickCore *self) {
     Py_CLEAR(self->noise_obj);
     Py_CLEAR(self->refill);
     Py_CLEAR(self->keep);
+    Py_CLEAR(self->frame_type);
 }
 
 static int TickCore_init(TickCore *self, PyObject *args, PyObject *kw) {
@@ -390,19 +392,20 @@ static int near_edge(TickCore *self, double col_f, double row_f, double dcol, do
     return 0;
 }
 
-/* world.py World.sense: pose, encoder counts, IRArray.read */
-static PyObject *TickCore_sense(TickCore *self, PyObject *unused) {
-    if (check_ready(self) < 0) return NULL;
+/* world.py World.sense: pose, encoder counts, IRArray.read. Sets x, y, heading and new
+ * references to the IR counts' tuple and the two counts; -1 with an exception set. */
+static int sense_values(TickCore *self, double *x_out, double *y_out, double *h_out,
+                        PyObject **ir_out, PyObject **lc_out, PyObject **rc_out) {
     void *b = self->body;
     cpVect p = self->get_pos(b);
     double x = p.x, y = p.y, heading = self->get_angle(b);
     if (!isfinite(x) || !isfinite(y) || !isfinite(heading)) {
         PyErr_SetString(PyExc_ValueError, "the robot's pose is not finite");
-        return NULL;
+        return -1;
     }
     int n = self->n_sensors;
     Py_ssize_t per = self->rc ? 2 * n : n;
-    if (next_noise(self, per) < 0) return NULL;
+    if (next_noise(self, per) < 0) return -1;
     const double *noise = (const double *)self->noise.buf;
     Py_ssize_t k = self->noise_i;
     self->noise_i = k + per;
@@ -440,7 +443,7 @@ static PyObject *TickCore_sense(TickCore *self, PyObject *unused) {
         }
     }
     PyObject *ir = PyTuple_New(n);
-    if (ir == NULL) return NULL;
+    if (ir == NULL) return -1;
     for (int i = 0; i < n; i++) {
         long v;
         if (self->rc) {
@@ -461,9 +464,94 @@ static PyObject *TickCore_sense(TickCore *self, PyObject *unused) {
         Py_XDECREF(lc);
         Py_XDECREF(rc);
         Py_DECREF(ir);
+        return -1;
+    }
+    *x_out = x;
+    *y_out = y;
+    *h_out = heading;
+    *ir_out = ir;
+    *lc_out = lc;
+    *rc_out = rc;
+    return 0;
+}
+
+static PyObject *TickCore_sense(TickCore *self, PyObject *unused) {
+    if (check_ready(self) < 0) return NULL;
+    double x, y, heading;
+    PyObject *ir, *lc, *rc;
+    if (sense_values(self, &x, &y, &heading, &ir, &lc, &rc) < 0) return NULL;
+    return Py_BuildValue("(dddNNN)", x, y, heading, lc, rc, ir);
+}
+
+/* (x_m, y_m, heading_rad, Frame(t_s, ir, left_counts, right_counts, button)): the Frame
+ * made as tuple.__new__ makes a tuple subclass's (tp_alloc, then the items). */
+static PyObject *sense_frame(TickCore *self, PyObject *t_s, PyObject *button) {
+    if (self->frame_type == NULL) {
+        PyErr_SetString(PyExc_RuntimeError, "set_frame_type(Frame) first");
         return NULL;
     }
-    return Py_BuildValue("(dddNNN)", x, y, heading, lc, rc, ir);
+    double x, y, heading;
+    PyObject *ir, *lc, *rc;
+    if (sense_values(self, &x, &y, &heading, &ir, &lc, &rc) < 0) return NULL;
+    PyObject *frame = self->frame_type->tp_alloc(self->frame_type, 5);
+    if (frame == NULL) {
+        Py_DECREF(ir);
+        Py_DECREF(lc);
+        Py_DECREF(rc);
+        return NULL;
+    }
+    Py_INCREF(t_s);
+    Py_INCREF(button);
+    PyTuple_SET_ITEM(frame, 0, t_s);
+    PyTuple_SET_ITEM(frame, 1, ir);
+    PyTuple_SET_ITEM(frame, 2, lc);
+    PyTuple_SET_ITEM(frame, 3, rc);
+    PyTuple_SET_ITEM(frame, 4, button);
+    return Py_BuildValue("(dddN)", x, y, heading, frame);
+}
+
+static int check_frame_args(PyObject *t_s, PyObject *button) {
+    if (!PyFloat_CheckExact(t_s) || !PyBool_Check(button)) {
+        PyErr_SetString(PyExc_TypeError, "t_s: a float, button: True or False");
+        return -1;
+    }
+    return 0;
+}
+
+static PyObject *TickCore_frame(TickCore *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 2) {
+        PyErr_SetString(PyExc_TypeError, "frame(t_s, button)");
+        return NULL;
+    }
+    if (check_ready(self) < 0 || check_frame_args(args[0], args[1]) < 0) return NULL;
+    return sense_frame(self, args[0], args[1]);
+}
+
+/* advance(n_steps, left_duty, right_duty), then frame(t_s, button): the loop's one call. */
+static PyObject *TickCore_tick(TickCore *self, PyObject *const *args, Py_ssize_t nargs) {
+    if (nargs != 5) {
+        PyErr_SetString(PyExc_TypeError, "tick(n_steps, left_duty, right_duty, t_s, button)");
+        return NULL;
+    }
+    if (check_frame_args(args[3], args[4]) < 0) return NULL;
+    PyObject *none = TickCore_advance(self, args, 3);
+    if (none == NULL) return NULL;
+    Py_DECREF(none);
+    return sense_frame(self, args[3], args[4]);
+}
+
+static PyObject *TickCore_set_frame_type(TickCore *self, PyObject *type) {
+    /* A tuple subclass without instance members (a namedtuple): its instances are tuples. */
+    if (!PyType_Check(type) || !PyType_IsSubtype((PyTypeObject *)type, &PyTuple_Type) ||
+        ((PyTypeObject *)type)->tp_basicsize != PyTuple_Type.tp_basicsize ||
+        ((PyTypeObject *)type)->tp_itemsize != PyTuple_Type.tp_itemsize ||
+        ((PyTypeObject *)type)->tp_dictoffset != 0) {
+        PyErr_SetString(PyExc_TypeError, "set_frame_type: a namedtuple class");
+        return NULL;
+    }
+    Py_INCREF(type);
+    Py_XSETREF(self->frame_type, (PyTypeObject *)type);
+    Py_RETURN_NONE;
 }
 
 static PyObject *TickCore_wheels(TickCore *self, PyObject *unused) {
@@ -484,6 +572,12 @@ static PyMethodDef TickCore_methods[] = {
      "advance(n_steps, left_duty, right_duty): n fixed physics steps with these duties"},
     {"sense", (PyCFunction)TickCore_sense, METH_NOARGS,
      "sense() -> (x_m, y_m, heading_rad, left_counts, right_counts, ir_counts)"},
+    {"frame", (PyCFunction)(void (*)(void))TickCore_frame, METH_FASTCALL,
+     "frame(t_s, button) -> (x_m, y_m, heading_rad, Frame)"},
+    {"tick", (PyCFunction)(void (*)(void))TickCore_tick, METH_FASTCALL,
+     "tick(n_steps, left_duty, right_duty, t_s, button): advance, then frame(t_s, button)"},
+    {"set_frame_type", (PyCFunction)TickCore_set_frame_type, METH_O,
+     "set_frame_type(Frame): the namedtuple frame() and tick() make"},
     {"wheels", (PyCFunction)TickCore_wheels, METH_NOARGS,
      "wheels() -> (left omega_radps, left angle_rad, right omega_radps, right angle_rad)"},
     {"set_wheels", (PyCFunction)TickCore_set_wheels, METH_VARARGS,

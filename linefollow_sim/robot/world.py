@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import pymunk
 
+from linefollow_sim.controller.contract import Frame  # the run boundary's record
 from linefollow_sim.errors import InputError
 from linefollow_sim.robot.body_access import ChipmunkBodyAccess, body_access
 from linefollow_sim.robot.encoders import Encoder
@@ -141,8 +142,11 @@ class World:
         if self._core is not None:
             self.advance = self._advance_compiled  # type: ignore[method-assign]
             self.sense = self._core.sense  # type: ignore[method-assign]
-            if not self._sag:  # the loop's call goes straight to C
+            self._core.set_frame_type(Frame)
+            self.sense_frame = self._core.frame  # type: ignore[method-assign]
+            if not self._sag:  # the loop's calls go straight to C
                 self.drive = self._core.advance  # type: ignore[method-assign,assignment]
+                self.drive_sense = self._core.tick  # type: ignore[method-assign,assignment]
 
     def _compiled_core(self) -> TickCore:
         """The C tick core over the same body, wheels, encoder and IR array."""
@@ -191,6 +195,20 @@ class World:
         sag this is the core's own ``advance`` (the duties are then not kept here)."""
         self.left_duty, self.right_duty = left, right
         self.advance(n_steps)
+
+    def sense_frame(self, t_s: float, button: bool) -> tuple[float, float, float, Frame]:
+        """(x_m, y_m, heading_rad) of the true pose and the firmware's
+        ``Frame(t_s, ir, left_counts, right_counts, button)`` read now (see :meth:`sense`)."""
+        x, y, heading, left, right, ir = self.sense()
+        return x, y, heading, Frame(t_s, ir, left, right, button)
+
+    def drive_sense(
+        self, n_steps: int, left: float, right: float, t_s: float, button: bool
+    ) -> tuple[float, float, float, Frame]:
+        """:meth:`drive`, then :meth:`sense_frame`: the loop's one call per tick (the
+        compiled core's ``tick`` where there is no battery sag)."""
+        self.drive(n_steps, left, right)
+        return self.sense_frame(t_s, button)
 
     def _duties(self) -> tuple[float, float]:
         """The duties the motors see: the commanded ones times the battery's sag (its

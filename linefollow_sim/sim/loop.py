@@ -201,13 +201,17 @@ class _Run:
         margin = sim.off_floor_margin_m
         zx0, zy0, zx1, zy1 = maze.end_zone_box_m()
         px, py, _ = world.pose()
-        drive, sense, judge, dt = world.drive, world.sense, self.judge, sim.dt_s
-        step, watch, off_line = link.step, self.watch, self.offline.tick
+        drive_sense, judge, dt = world.drive_sense, self.judge, sim.dt_s
+        step, watch, off_line = link.step_frame, self.watch, self.offline.tick
+        n_steps = self.steps_per_tick
         laps = 0
         button = placed = False  # placed: the next stage's name comes with the next tick
+        # One call a tick reads the robot and makes the firmware's Frame (t_s, ir_raw,
+        # left_counts, right_counts, button), and the next advances the world and reads it
+        # again: the tick core's own two, in one, where it is compiled.
+        x, y, heading, frame = world.sense_frame(self.steps * dt, button)
         for tick in range(max_ticks + 1):
-            t = self.steps * dt
-            x, y, heading, left_counts, right_counts, ir = sense()
+            t = frame[0]
             self.distance += math.hypot(x - px, y - py)
             px, py = x, y
             if off_line(t, x, y):  # off the line longer than the track allows
@@ -230,7 +234,7 @@ class _Run:
                     self.status, self.reason = STUCK, lost_map
                     return
             logged = tick % ticks_per_log == 0
-            left, right = step(t, ir, left_counts, right_counts, button, logged)
+            left, right = step(frame, logged)
             button = False
             running = not (link.done or link.waiting)
             now_stage = link.stage if link.has_stage else self.stage_name
@@ -255,8 +259,8 @@ class _Run:
                     (x, y, heading),
                     link.phase,
                     (left, right),
-                    (left_counts, right_counts),
-                    ir,
+                    (frame[2], frame[3]),
+                    frame[1],
                     self.stage_name,
                     link.pose,
                     world.motor_currents_a(left, right),
@@ -273,8 +277,8 @@ class _Run:
                 return
             if progress is not None and tick % PROGRESS_TICKS == 0:
                 progress(t, self.stage_name, link)
-            drive(self.steps_per_tick, left, right)
-            self.steps += self.steps_per_tick
+            self.steps += n_steps
+            x, y, heading, frame = drive_sense(n_steps, left, right, self.steps * dt, button)
 
     def _stage_over(self, link: Link, t: float, x: float, y: float) -> bool:
         """The firmware stopped: end the stage; True when the robot is put back on the start

@@ -197,15 +197,20 @@ class Mission:
         self._current: Phase = self.following  # once calibrated
 
     # -- the contract ------------------------------------------------------------------
+    # ``done`` (stopped for good: finished, or failed) and ``waiting_for_start`` (the
+    # exploration stopped in the end zone: waiting for the start button) are plain
+    # attributes, kept by ``status``'s setter: the loop reads them every tick, and a
+    # property read costs ten times an attribute's. ``status`` is written a few times a run.
     @property
-    def done(self) -> bool:
-        """Stopped for good: finished, or failed."""
-        return self.status != RUNNING and self.status != EXPLORED
+    def status(self) -> str:
+        """running, explored, finished, or why the run failed (lost, ...)."""
+        return self._status
 
-    @property
-    def waiting_for_start(self) -> bool:
-        """The exploration stopped in the end zone: waiting for the start button."""
-        return self.status == EXPLORED
+    @status.setter
+    def status(self, value: str) -> None:
+        self._status = value
+        self.done = value != RUNNING and value != EXPLORED
+        self.waiting_for_start = value == EXPLORED
 
     def pose_estimate(self) -> tuple:
         """Dead-reckoned (x_m, y_m, heading_rad), start (0, 0) heading north."""
@@ -225,9 +230,9 @@ class Mission:
         self._tick_s = s
         self.speed.add(t, odo.left_m, odo.right_m)
         self.recorder.tick(odo)
-        if self.status == EXPLORED and frame[4]:
+        if self.waiting_for_start and frame[4]:
             self.start_fast_run()
-        if self.status != RUNNING:
+        if self.done or self.waiting_for_start:  # status != RUNNING, without the property
             return STOP
         if self.phase == "calibrate":
             cmd = self.calibrating.step(self, frame[1])

@@ -1,8 +1,9 @@
 """What the loop knows of a firmware: a link, in process or across a process wall.
 
 Both links (:mod:`.inprocess`, :mod:`.process`) have the same face: :meth:`Link.step`
-turns one tick's readings into two checked duties and refreshes ``done``, ``waiting``,
-``stage`` (and on log ticks ``phase`` and ``pose``); :meth:`Link.finish` returns the
+(or :meth:`Link.step_frame`, the same with the readings as one Frame) turns one tick's
+readings into two checked duties and refreshes ``done``, ``waiting``, ``stage`` (and on
+log ticks ``phase`` and ``pose``); :meth:`Link.finish` returns the
 firmware's checked report; :meth:`Link.close` lets it go. Whatever the firmware does
 wrong ends its own run with a :class:`FirmwareFault` (a status and a reason), never the
 simulator.
@@ -13,6 +14,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from linefollow_sim.controller.contract import Frame
 from linefollow_sim.controller.vocab import FIRMWARE_ERROR, RUNNING
 
 NO_ESTIMATE = (math.nan, math.nan, math.nan)
@@ -68,6 +70,13 @@ class Link:
         self, t_s: float, ir: tuple[int, ...], left: int, right: int, button: bool, log: bool
     ) -> tuple[float, float]:
         raise NotImplementedError
+
+    def step_frame(self, frame: Frame, log: bool) -> tuple[float, float]:
+        """:meth:`step` with the tick's inputs as one
+        :class:`~linefollow_sim.controller.contract.Frame` (the loop's call; the in-process
+        link hands it to the firmware as it is)."""
+        t_s, ir, left, right, button = frame
+        return self.step(t_s, ir, left, right, button, log)
 
     def refresh(self) -> None:
         """Read ``phase`` and the pose estimate now (a stage ended off a log tick)."""

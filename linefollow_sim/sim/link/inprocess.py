@@ -37,9 +37,14 @@ class InProcessLink(Link):
     def step(
         self, t_s: float, ir: tuple[int, ...], left: int, right: int, button: bool, log: bool
     ) -> tuple[float, float]:
+        return self.step_frame(Frame(t_s, ir, left, right, button), log)
+
+    def step_frame(self, frame: Frame, log: bool) -> tuple[float, float]:
+        """The frame handed to the firmware as it is (a fresh one each tick: a firmware
+        may keep it), its answer and members checked."""
         fw = self.fw
         try:
-            cmd = self._step(Frame(t_s, ir, left, right, button))
+            cmd = self._step(frame)
             if type(cmd) is Command and type(cmd[0]) is float and type(cmd[1]) is float:
                 l_duty, r_duty = cmd  # the common case, checked without a call
                 if not (-1.0 <= l_duty <= 1.0 and -1.0 <= r_duty <= 1.0):
@@ -68,11 +73,11 @@ class InProcessLink(Link):
                 self.reason = text_member("reason", getattr(fw, "reason", ""))
         except (FirmwareFault, WallError) as exc:
             raise FirmwareFault(
-                f"{self._cls} broke the run contract at t = {t_s:.3f} s: {exc}"
+                f"{self._cls} broke the run contract at t = {frame[0]:.3f} s: {exc}"
             ) from None
         except (Exception, SystemExit) as exc:  # sys.exit() ends its run, not the simulator
             raise FirmwareFault(
-                f"{self._cls}.step raised {type(exc).__name__} at t = {t_s:.3f} s: {exc}",
+                f"{self._cls}.step raised {type(exc).__name__} at t = {frame[0]:.3f} s: {exc}",
                 detail=traceback.format_exc(),
             ) from None
         return l_duty, r_duty
