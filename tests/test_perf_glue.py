@@ -58,3 +58,36 @@ def test_a_link_with_only_step_answers_step_frame_by_it():
     link = Echo()
     assert link.step_frame(Frame(1.0, (2,), 3, 4, False), True) == (0.0, 0.0)
     assert link.seen == (1.0, (2,), 3, 4, False, True)
+
+
+class _Wander:
+    """Drives straight, then curves, in turns: off the line and back, several times."""
+
+    done = False
+
+    def __init__(self) -> None:
+        self.k = 0
+
+    def step(self, frame: Frame) -> Command:
+        self.k += 1
+        return Command(0.5, 0.3 if (self.k // 300) % 2 else 0.5)
+
+
+def test_the_loop_hands_the_off_line_meter_what_it_would_see_every_tick(monkeypatch):
+    # The loop skips the meter on on-line ticks; a grid of no rows makes every tick look
+    # off the line, so the meter is then fed every tick, as before the skip.
+    from pathlib import Path
+
+    from linefollow_sim.sim.loop import simulate
+    from linefollow_sim.sim.offline import OffLineMeter
+    from linefollow_sim.spec import RunSpec, SimParams
+    from linefollow_sim.track import load_maze
+
+    maze = load_maze(Path(__file__).resolve().parent.parent / "mazes" / "corners.toml")
+    spec = RunSpec(maze, sim=SimParams(max_time_s=6.0))
+    skipped = simulate(spec, wrap=lambda fw: _Wander()).off_line
+    grid = OffLineMeter.grid
+    monkeypatch.setattr(OffLineMeter, "grid", lambda self: (b"", 0, 0, *grid(self)[3:]))
+    every_tick = simulate(spec, wrap=lambda fw: _Wander()).off_line
+    assert skipped == every_tick
+    assert skipped is not None and skipped["spells"] >= 2 and skipped["distance_cm"] > 0

@@ -204,6 +204,11 @@ class _Run:
         drive_sense, judge, dt = world.drive_sense, self.judge, sim.dt_s
         step, watch, off_line = link.step_frame, self.watch, self.offline.tick
         n_steps = self.steps_per_tick
+        # The off-line meter's grid, read here: an on-line tick (nearly all of them) is not
+        # handed to the meter, but the last one is, before the next off-line tick.
+        near, n_rows, n_cols, ox0, oy1, per_m = self.offline.grid()
+        on_t = on_x = on_y = 0.0
+        pending = False
         laps = 0
         button = placed = False  # placed: the next stage's name comes with the next tick
         # One call a tick reads the robot and makes the firmware's Frame (t_s, ir_raw,
@@ -214,9 +219,21 @@ class _Run:
             t = frame[0]
             self.distance += math.hypot(x - px, y - py)
             px, py = x, y
-            if off_line(t, x, y):  # off the line longer than the track allows
-                self.status, self.reason = "off_line", self.offline.reason()
-                return
+            fr, fc = (oy1 - y) * per_m, (x - ox0) * per_m  # OffLineMeter.on_line
+            if fr >= 0.0 and fc >= 0.0:
+                r, c = int(fr), int(fc)
+                on = r < n_rows and c < n_cols and near[r * n_cols + c] != 0
+            else:
+                on = False
+            if on:
+                on_t, on_x, on_y, pending = t, x, y, True
+            else:
+                if pending:
+                    off_line(on_t, on_x, on_y)
+                    pending = False
+                if off_line(t, x, y):  # off the line longer than the track allows
+                    self.status, self.reason = "off_line", self.offline.reason()
+                    return
             if judge is not None and judge.tick(t, x, y, heading):
                 # The official stops the race after the last lap: a finish, not a failure.
                 self.end_stage(t, self.entered, True, True)

@@ -90,6 +90,12 @@ class OffLineMeter:
         self._last_x: float | None = None  # the last tick's position
         self._last_y: float | None = None
 
+    def grid(self) -> tuple[bytes, int, int, float, float, float]:
+        """(near, rows, cols, x0_m, y1_m, cells per m) as :meth:`on_line` reads them: for a
+        loop that tests a tick itself and calls :meth:`tick` off the line only (an on-line
+        tick changes nothing but the last position, which that loop hands back first)."""
+        return self._near, self._rows, self._cols, self._x0, self._y1, self._inv_cell
+
     def on_line(self, x_m: float, y_m: float) -> bool:
         """Whether the line lies within ``reach_m`` of world point (x, y)."""
         fr = (self._y1 - y_m) * self._inv_cell
