@@ -91,3 +91,37 @@ def test_the_loop_hands_the_off_line_meter_what_it_would_see_every_tick(monkeypa
     every_tick = simulate(spec, wrap=lambda fw: _Wander()).off_line
     assert skipped == every_tick
     assert skipped is not None and skipped["spells"] >= 2 and skipped["distance_cm"] > 0
+
+
+def test_the_run_log_keeps_every_row_across_its_chunks_and_can_finish_twice():
+    import numpy as np
+
+    from linefollow_sim.sim import runlog
+    from linefollow_sim.sim.runlog import RunLog
+
+    n = 2 * runlog.CHUNK_ROWS + 5  # two whole chunks and a part
+    log = RunLog(3)
+    for i in range(n):
+        log.record(
+            i * 0.01,
+            (i + 0.1, i + 0.2, i + 0.3),
+            "follow" if i % 2 else "turn",
+            (0.5, -0.25 * (i % 3)),
+            (i, -i),
+            (i % 7, 8, 9),
+            "explore",
+            (float("nan"), 1.0, 2.0),
+            (0.125, i / 3),
+        )
+    assert len(log) == n
+    log.finish()
+    for _ in range(2):  # finish() again changes nothing
+        assert log.t_s.tolist() == [i * 0.01 for i in range(n)]
+        assert log.heading_rad.tolist() == [i + 0.3 for i in range(n)]
+        assert log.right_current_a.tolist() == [i / 3 for i in range(n)]
+        assert np.isnan(log.est_x_m).all() and (log.est_heading_rad == 2.0).all()
+        assert log.right_counts.tolist() == [-i for i in range(n)]
+        assert [log.phase_name(i) for i in (0, 1, n - 1)] == ["turn", "follow", "turn"]
+        assert log.ir_raw.shape == (n, 3) and log.ir_raw[13].tolist() == [6, 8, 9]
+        assert log.right_duty.dtype == np.float64 and log.stage.dtype == np.int64
+        log.finish()

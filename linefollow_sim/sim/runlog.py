@@ -23,8 +23,12 @@ class RunLog:
         self._phase_ids: dict[str, int] = {}
         self._stage_ids: dict[str, int] = {}
         self.marks: list[tuple[float, str]] = []  # (t_s, what happened)
-        self._cols: dict[str, array[float]] = {name: array("d") for name in _FLOATS}
-        self._ints: dict[str, array[int]] = {name: array("q") for name in _INTS}
+        # A row is two tuples appended (a list's append is cheap; 15 typed-array appends a
+        # row were not), turned into numpy every CHUNK_ROWS rows: memory stays the arrays'.
+        self._float_rows: list[tuple[float, ...]] = []
+        self._int_rows: list[tuple[int, int, int, int]] = []
+        self._chunks: list[tuple[np.ndarray, np.ndarray]] = []
+        self._n = 0
         self._ir = array("h")
         self.finished = False
         # The columns as numpy arrays, filled by finish().
@@ -63,23 +67,42 @@ class RunLog:
     ) -> None:
         """One row. ``currents_a``: the (left, right) motor currents as the row's duties
         take effect (A; the world's ``motor_currents_a``)."""
-        c, n = self._cols, self._ints
-        c["t_s"].append(t_s)
-        c["x_m"].append(pose[0])
-        c["y_m"].append(pose[1])
-        c["heading_rad"].append(pose[2])
-        c["left_duty"].append(duties[0])
-        c["right_duty"].append(duties[1])
-        c["left_current_a"].append(currents_a[0])
-        c["right_current_a"].append(currents_a[1])
-        c["est_x_m"].append(estimate[0])
-        c["est_y_m"].append(estimate[1])
-        c["est_heading_rad"].append(estimate[2])
-        n["phase"].append(self.phase_id(phase))
-        n["stage"].append(self.stage_id(stage))
-        n["left_counts"].append(counts[0])
-        n["right_counts"].append(counts[1])
+        p = self._phase_ids.get(phase)
+        if p is None:
+            p = self.phase_id(phase)
+        st = self._stage_ids.get(stage)
+        if st is None:
+            st = self.stage_id(stage)
+        rows = self._float_rows
+        rows.append(
+            (
+                t_s,
+                pose[0],
+                pose[1],
+                pose[2],
+                duties[0],
+                duties[1],
+                currents_a[0],
+                currents_a[1],
+                estimate[0],
+                estimate[1],
+                estimate[2],
+            )
+        )
+        self._int_rows.append((p, st, counts[0], counts[1]))
         self._ir.extend(ir_raw)
+        self._n += 1
+        if len(rows) >= CHUNK_ROWS:
+            self._flush()
+
+    def _flush(self) -> None:
+        """The rows kept as tuples so far, as one chunk: a (columns, rows) array each of
+        the floats and the integers."""
+        if self._float_rows:
+            floats = np.array(self._float_rows, dtype=np.float64).reshape(-1, len(_FLOATS))
+            ints = np.array(self._int_rows, dtype=np.int64).reshape(-1, len(_INTS))
+            self._chunks.append((floats.T.copy(), ints.T.copy()))
+            self._float_rows, self._int_rows = [], []
 
     def mark(self, t_s: float, label: str) -> None:
         """Note an event of the run (e.g. the robot put back on the start)."""
@@ -87,12 +110,17 @@ class RunLog:
 
     def finish(self) -> None:
         """Expose the columns as numpy arrays (float64; ids and counts int64; ir_raw int16)."""
-        for name, col in self._cols.items():
-            setattr(self, name, np.frombuffer(col, dtype=np.float64) if col else np.zeros(0))
-        for name, icol in self._ints.items():
-            setattr(
-                self, name, np.frombuffer(icol, dtype=np.int64) if icol else np.zeros(0, np.int64)
-            )
+        self._flush()
+        if self._chunks:
+            floats = np.concatenate([f for f, _ in self._chunks], axis=1)
+            ints = np.concatenate([i for _, i in self._chunks], axis=1)
+        else:
+            floats, ints = np.zeros((len(_FLOATS), 0)), np.zeros((len(_INTS), 0), np.int64)
+        self._chunks = [(floats, ints)]  # one chunk: finish() again gives the same
+        for k, name in enumerate(_FLOATS):
+            setattr(self, name, floats[k])
+        for k, name in enumerate(_INTS):
+            setattr(self, name, ints[k])
         ir = np.frombuffer(self._ir, dtype=np.int16) if self._ir else np.zeros(0, np.int16)
         self.ir_raw = ir.reshape(-1, self.sensor_count)
         self.finished = True
@@ -104,7 +132,7 @@ class RunLog:
         return self.phases[int(self.phase[row])]
 
     def __len__(self) -> int:
-        return len(self._cols["t_s"])
+        return self._n
 
 
 _FLOATS = (
@@ -121,3 +149,4 @@ _FLOATS = (
     "est_heading_rad",
 )
 _INTS = ("phase", "stage", "left_counts", "right_counts")
+CHUNK_ROWS = 4096  # rows kept as tuples before they are turned into numpy
