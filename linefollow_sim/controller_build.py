@@ -24,13 +24,15 @@ from pathlib import Path
 from types import ModuleType
 
 #: Built with mypyc at install (setup.py reads this list): the per-tick work outside the
-#: mission's phases (the line sensor, odometry, the slew limit and wheel speeds). Not
-#: follow.py: mypyc makes a class attribute (its Params' ``FIELDS``) an instance slot,
-#: unreadable through the class, unless declared ClassVar (typing: not on MicroPython).
+#: mission's phases (the line sensor, odometry, the slew limit and wheel speeds, the
+#: followers). Not the followers' parameters (follow_params.py): mypyc makes a class
+#: attribute (a Params' ``FIELDS``) an instance slot, unreadable through the class, unless
+#: declared ClassVar (typing: not on MicroPython).
 COMPILED_MODULES = (
     "linefollow_sim.controller.line_sensor",
     "linefollow_sim.controller.odometry",
     "linefollow_sim.controller.mission.motion",
+    "linefollow_sim.controller.follow",
 )
 PURE_ENV = "LFS_PURE_CONTROLLER"
 _ROOT = Path(__file__).resolve().parent.parent

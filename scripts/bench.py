@@ -1,7 +1,7 @@
 """Benchmarks: figures printed, never asserted in tests (machines here are shared and noisy).
 
-    python scripts/bench.py [--only startup,process,loop,instructions,wall,batch,scaling,
-                             validate,curves,patches] [--quick] [--repeat N]
+    python scripts/bench.py [--only startup,process,loop,instructions,glue,wall,batch,
+                             scaling,validate,curves,patches] [--quick] [--repeat N]
 
 - ``startup``: the interpreter alone, then each import a run makes (``python -X
   importtime``, cumulative, in a fresh interpreter), and a whole run's time to its first
@@ -16,6 +16,11 @@
 - ``instructions``: instructions per control tick in the loop, counted by valgrind
   (cachegrind, no cache model: load-independent), the difference of a long and a short
   run (so start-up cancels); skipped, and said so, without valgrind.
+- ``glue``: where a tick's instructions go (valgrind, compiled tick core, paper_fig2,
+  ticks 500-2500): the whole tick with the built-in firmware; the loop's glue and the
+  tick core (the same run's recorded commands replayed by a firmware that does nothing
+  else, so the world moves the same); the firmware's step (the built-in firmware stepped
+  over the same recorded frames, once against twice).
 - ``batch``: ``batch`` throughput over the bundled mazes (robot-seconds per wall second,
   and per CPU second of the workers and the parent) with 1 and 2 workers.
 - ``scaling``: mapping runs on generated mazes of about 10, 30, 100 and 300 junctions, each
@@ -79,6 +84,54 @@ maze = load_maze(sys.argv[1])
 floor = rasterise(maze)
 r = simulate(RunSpec(maze, sim=SimParams(max_time_s=float(sys.argv[2]))), floor=floor)
 print("TICKS", r.steps // 2)
+"""
+
+# For `glue`: argv = mode maze sim_s recording. record: the run's frames and commands to
+# the recording (pickle); replay: the run again, its firmware a replayer of the recorded
+# commands; step1 / step2: one or two fresh built-in firmwares stepped over the recorded
+# frames (the first second by both, the rest by one or both: the difference is one).
+_GLUE_CHILD = r"""
+import pickle, sys
+from linefollow_sim.controller.contract import Command, Frame
+from linefollow_sim.sim.firmware import open_link
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.sim.recording import FrameRecorder
+from linefollow_sim.spec import RunSpec, SimParams
+from linefollow_sim.track import load_maze
+from linefollow_sim.track.raster import rasterise
+mode, maze, sim_s, path = sys.argv[1], load_maze(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
+spec = RunSpec(maze, sim=SimParams(max_time_s=sim_s))
+if mode == "record":
+    box = []
+    simulate(spec, wrap=lambda fw: box.append(FrameRecorder(fw)) or box[0])
+    with open(path, "wb") as f:
+        pickle.dump(box[0].ticks, f)
+    raise SystemExit
+with open(path, "rb") as f:
+    ticks = pickle.load(f)
+floor = rasterise(maze)
+n = round(sim_s * 500)
+if mode == "replay":
+    commands = iter([Command(float(t[5]), float(t[6])) for t in ticks])
+    class Replayer:
+        done = waiting_for_start = False
+        stage, phase, status, reason = "explore", "follow", "running", ""
+        def step(self, frame):
+            return next(commands)
+        def pose_estimate(self):
+            return (0.0, 0.0, 0.0)
+    r = simulate(spec, floor=floor, wrap=lambda fw: Replayer())
+    print("TICKS", r.steps // 2)
+else:
+    frames = [Frame(t[0], tuple(t[1]), t[2], t[3], t[4]) for t in ticks]
+    steps = [open_link(spec.firmware, spec.firmware_geometry(), 0.002).fw.step for _ in (1, 2)]
+    for step in steps:
+        for frame in frames[:500]:
+            step(frame)
+    for step in steps[: 1 if mode == "step1" else 2]:
+        for frame in frames[500:n]:
+            step(frame)
+    print("TICKS", 0 if mode == "step1" else n - 500)  # ticks stepped twice
 """
 
 _SCALING_CHILD = r"""
@@ -294,6 +347,42 @@ def bench_instructions() -> None:
             print(f"whole run --no-png, {name:<24} {count / 1e9:>6.2f} G instructions", flush=True)
 
 
+def _valgrind_count(argv: list[str]) -> tuple[int, int]:
+    """(instructions, TICKS printed) of ``python argv`` under cachegrind."""
+    cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null"]
+    proc = subprocess.run(cmd + [sys.executable, *argv], capture_output=True, text=True)
+    refs = [ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln]
+    ticks = [ln for ln in proc.stdout.splitlines() if ln.startswith("TICKS ")]
+    if not refs or not ticks:
+        raise SystemExit(f"bench: valgrind failed:\n{proc.stderr[-2000:]}")
+    return int(refs[-1].split()[-1].replace(",", "")), int(ticks[-1][6:])
+
+
+def bench_glue() -> None:
+    """A tick's instructions split: firmware step, the loop's glue with the tick core."""
+    print("== where a tick goes (valgrind, compiled tick core, paper_fig2.toml, 1 s to 5 s) ==")
+    if shutil.which("valgrind") is None:
+        print("valgrind not found (apt-get install valgrind): skipped")
+        return
+    maze = str(ROOT / "mazes" / "paper_fig2.toml")
+    with tempfile.TemporaryDirectory() as tmp:
+        rec = str(Path(tmp) / "ticks.pickle")
+        subprocess.run([sys.executable, "-c", _GLUE_CHILD, "record", maze, "5", rec], check=True)
+        for what, args in (
+            ("whole tick, built-in firmware", [("loop", "1"), ("loop", "5")]),
+            ("glue + tick core (replayed commands)", [("replay", "1"), ("replay", "5")]),
+            ("the firmware's step", [("step1", "5"), ("step2", "5")]),
+        ):
+            counts = []
+            for mode, sim_s in args:
+                if mode == "loop":
+                    counts.append(_valgrind_count(["-c", _LOOP_CHILD, maze, sim_s]))
+                else:
+                    counts.append(_valgrind_count(["-c", _GLUE_CHILD, mode, maze, sim_s, rec]))
+            (i1, t1), (i2, t2) = counts
+            print(f"{what:<40} {(i2 - i1) / (t2 - t1):>10,.0f} instructions per tick", flush=True)
+
+
 def bench_wall(repeat: int) -> None:
     """The cost of the process wall per tick: one firmware in process and behind it."""
     from linefollow_sim.sim.loop import simulate
@@ -499,7 +588,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--only",
-        default="startup,process,loop,instructions,wall,batch,scaling,validate,curves,patches",
+        default="startup,process,loop,instructions,glue,wall,batch,scaling,validate,curves,patches",
     )
     ap.add_argument("--quick", action="store_true", help="one repeat, small mazes only")
     ap.add_argument("--repeat", type=int, default=3, help="runs per figure (the best is shown)")
@@ -515,6 +604,8 @@ def main() -> None:
         bench_loop(repeat)
     if "instructions" in parts:
         bench_instructions()
+    if "glue" in parts:
+        bench_glue()
     if "wall" in parts:
         bench_wall(repeat)
     if "batch" in parts:

@@ -35,6 +35,7 @@ package(
         "controller/directions.py",
         "controller/distance.py",
         "controller/follow.py",
+        "controller/follow_params.py",
         "controller/kalman.py",
         "controller/line_sensor.py",
         "controller/mapping.py",
