@@ -35,9 +35,13 @@ class FollowPhase(Phase):
         self.last_offset = 0.0  # the line's last position across the array, m, left +
         self.search_rad: float | None = None  # rotation where a search for the line began
         self.search_dir = 1
+        self.seen_ticks = 0  # readings in a row with the line seen
+        self.gap_before: float | None = None  # the gap the last reading broke, if any
 
     def reset(self) -> None:
         self.gap_start = None
+        self.seen_ticks = 0
+        self.gap_before = None
         self.weak_s = None
         self.last_offset = 0.0
         self.search_rad = None
@@ -75,6 +79,14 @@ class FollowPhase(Phase):
                 return m.crossing.step(m, t, s, mask, offset)
         odo = m.odo
         m.tape_end.add(t, s, m.line.darkness, odo.x_m, odo.y_m, odo.heading_rad, offset)
+        if offset is None and self.seen_ticks == 1 and self.gap_before is not None:
+            # One reading amid a gap is noise (30 counts put an outer sensor over the
+            # presence threshold now and then past a tape's end): the gap goes on, and the
+            # lone reading's position tells nothing about where the line went.
+            self.gap_start = self.gap_before
+            self.last_offset = 0.0
+        if offset is None:
+            self.seen_ticks = 0
         if (
             offset is None
             and self.search_rad is None
@@ -108,7 +120,9 @@ class FollowPhase(Phase):
                     m.begin_turn(BACK)
                 return STOP
             return m.hold_axis()
+        self.gap_before = self.gap_start
         self.gap_start = None
+        self.seen_ticks += 1
         self.last_offset = offset
         m.axis.add(s, odo.rotation_rad, offset, odo.x_m, odo.y_m)
         left, right = m.follower.command(offset, t, m.odo)

@@ -1,0 +1,80 @@
+"""Runs lost under the harsh settings of docs/robustness.md (motor mismatch 8 %, IR noise
+30 counts), each pinned to the cause that was fixed."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+
+from linefollow_sim.controller.contract import RobotGeometry
+from linefollow_sim.controller.mission import Mission, MissionParams
+from linefollow_sim.controller.navigation import Navigator
+from linefollow_sim.controller.vocab import BACK
+from linefollow_sim.evaluation.report import build_report
+from linefollow_sim.robot.params import RobotParams
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import FirmwareSpec, RunSpec
+from linefollow_sim.track import load_maze
+
+ROOT = Path(__file__).resolve().parent.parent
+G = RobotGeometry()
+
+
+class Scripted(Navigator):
+    name = "scripted"
+
+    def __init__(self, *answers: str) -> None:
+        self.answers = list(answers)
+        self.asked: list = []
+
+    def choose(self, ways, at):
+        self.asked.append((ways, at.goal))
+        return self.answers.pop(0)
+
+
+def test_one_outer_sensor_reading_amid_a_tape_end_gap_is_no_line_lost_sideways():
+    # Past a tape's end, noise put the outermost sensor over the presence threshold for
+    # one tick: that reading (3.3 cm off centre) was taken for the line leaving sideways,
+    # and the robot turned 90 degrees towards it and was lost, instead of a dead end.
+    m = Mission(G, MissionParams(), Scripted(BACK))
+    nav = m.navigator
+    m.go("follow")
+    m.open_segment(-1)
+    s = 0.40
+    m.edge_s = s
+    m.following.step(m, 1.0, s, 0b00011000, 0.0)  # the line, centred
+    for k in range(40):  # the tape is gone from s = 0.40 on; one blip at k = 10
+        s += 0.001
+        m.edge_s = s
+        blip = k == 10
+        m.following.step(m, 1.1 + k * 0.002, s, 0, 0.0333 if blip else None)
+        if m.phase != "follow":
+            break
+    assert m.following.search_rad is None
+    assert nav.asked == [(frozenset(), False)]  # a dead end, decided
+    assert m.phase == "stop" and m.stopping.pending == BACK
+    # where the tape first ended, not where the blip was
+    expected = 0.401 - s + G.sensor_offset_m - 0.019 / 2
+    assert m.junctions[-1].ahead_m == pytest.approx(expected, abs=1e-9)
+
+
+def _harsh_robot() -> RobotParams:
+    r = RobotParams()
+    motor = dataclasses.replace(r.motor, speed_mismatch=0.08)
+    return dataclasses.replace(r, motor=motor, ir=dataclasses.replace(r.ir, noise_counts=30.0))
+
+
+def test_comb_12cm_paper_seed_11_harsh_maps_the_maze():
+    # Was `lost` at T3-D3's tape end (the blip above), 47 s in, after the end-zone probe.
+    maze = load_maze(ROOT / "mazes" / "comb_12cm.toml")
+    spec = RunSpec(
+        maze,
+        robot=_harsh_robot(),
+        seed=11,
+        firmware=FirmwareSpec(params=MissionParams(follower="paper")),
+    )
+    report = build_report(simulate(spec))
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"]
