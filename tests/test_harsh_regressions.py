@@ -78,3 +78,43 @@ def test_comb_12cm_paper_seed_11_harsh_maps_the_maze():
     report = build_report(simulate(spec))
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"]
+
+
+def _crossing_after(m: Mission, rad_per_m: float) -> float:
+    """Follow 25 cm of line turning ``rad_per_m`` (the robot on it, centred), then begin a
+    crossing at its end; the direction the crossing holds."""
+    s = 0.0
+    while s < 0.25:
+        m.axis.add(s, rad_per_m * s, 0.0, 0.0, 0.0)
+        s += 0.002
+    m.edge_s = s
+    m.crossing.begin(m, 1.0, s)
+    return m.axis.held_rad
+
+
+def test_a_crossing_off_a_curve_holds_the_curves_direction_at_the_junction_not_its_mean():
+    # paper_fig2_curved seed 3: the curve runs into A, and the window's mean heading lags
+    # the line there by half the window's turning: the robot crossed 20 degrees askew and
+    # missed the way straight on.
+    m = Mission(G, MissionParams(), Scripted())
+    rate = 3.0  # rad/m: 17 degrees over the 10 cm window
+    held = _crossing_after(m, rate)
+    # the line's direction under the array (a sensor offset ahead of the axle) at 25 cm,
+    # where the crossing began; the window's mean alone says 0.69
+    assert held == pytest.approx(rate * (0.25 + G.sensor_offset_m), abs=0.01)
+    m = Mission(G, MissionParams(), Scripted())
+    assert _crossing_after(m, 0.0) == pytest.approx(0.0, abs=1e-12)  # a straight: the mean
+
+
+def test_paper_fig2_curved_paper_seed_3_harsh_maps_the_maze():
+    # Was `stuck`: A's cross read as a T off the curve (above), the loop never closed.
+    maze = load_maze(ROOT / "mazes" / "paper_fig2_curved.toml")
+    spec = RunSpec(
+        maze,
+        robot=_harsh_robot(),
+        seed=3,
+        firmware=FirmwareSpec(params=MissionParams(follower="paper")),
+    )
+    report = build_report(simulate(spec))
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"]
