@@ -24,10 +24,6 @@ from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import EXPLORE, FAST, LEFT, RIGHT, RUNNING, STRAIGHT
 
-# A curve's lag at least this large is corrected (10 degrees: a follower's swing on a
-# straight moves the window's mean by a few degrees at most).
-CURVE_MIN_RAD = 0.17
-
 
 class CrossingPhase(Phase):
     name = "crossing"
@@ -48,7 +44,6 @@ class CrossingPhase(Phase):
         self.begin_t = t
         ref_s = s if begin_s is None else begin_s
         m.axis.hold(ref_s, m.odo.rotation_rad)
-        m.axis.held_rad += self.curve_lag_rad(m, ref_s)
         self.side_ref = m.axis.side_reference(ref_s, m.g.sensor_offset_m)
         self.end_s = -1.0
         self.all_dark_s = None
@@ -103,17 +98,6 @@ class CrossingPhase(Phase):
             m.to_centre.begin(centre_s, choice)
             m.go("to_centre")
         return m.hold_axis()
-
-    def curve_lag_rad(self, m, ref_s: float) -> float:
-        """How far the line has turned since the middle of the axis window, on a curve
-        that runs into the junction: the window's mean, a window length earlier and now,
-        extrapolated to where the array met the junction. Nothing under ``CURVE_MIN_RAD``
-        (a straight, a follower's swing) so straights keep the mean."""
-        w = m.p.axis_window_m
-        now = m.axis.mean(ref_s, m.odo.rotation_rad)
-        before = m.axis.mean(ref_s - w / 2, now)
-        lag = (now - before) * (w / 2 + m.axis.SKIP_M) / (w / 2)
-        return lag if abs(lag) >= CURVE_MIN_RAD else 0.0
 
     def side(self, m, way: str, strong: bool, weak: bool) -> bool:
         """Whether this reading shows a branch ``way``, noting it: a strong reading at
