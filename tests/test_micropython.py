@@ -200,7 +200,7 @@ def test_the_controller_compiled_by_mpy_cross_1_22_replays_bit_identical(tmp_pat
     assert s["stages"] == ["explore", "fast"]
     # Loaded bytecode must leave the mapping its room in the RP2040's ~190 kB heap: the
     # 60-junction maze peaks at 77.1 kB of live data without records (docs/hardware.md),
-    # so the code may take at most 190 - 77 = 113 kB (111 kB on this maze now).
+    # so the code may take at most 190 - 77 = 113 kB (110 kB on this maze now).
     assert s["code_heap_bytes"] < 113_000
 
 

@@ -193,7 +193,9 @@ class _Run:
 
     def drive(self, link: Link, progress: Callable[[float, str, Any], None] | None) -> None:
         """Tick until the firmware ends the run, the race is over, the robot leaves the
-        floor or the clock runs out (a FirmwareFault propagates)."""
+        floor or the clock runs out (a FirmwareFault propagates). One function on purpose:
+        what runs every tick stays inline (a call a tick costs; docs/performance.md), and
+        what runs rarely (the watchdog, a new stage) is a method of its own."""
         sim, world, log, maze = self.spec.sim, self.world, self.log, self.spec.maze
         ticks_per_log = max(1, round(sim.log_period_s / self.tick_s))
         max_ticks = math.ceil(sim.max_time_s / self.tick_s)
@@ -202,14 +204,14 @@ class _Run:
         zx0, zy0, zx1, zy1 = maze.end_zone_box_m()
         px, py, _ = world.pose()
         drive_sense, judge, dt = world.drive_sense, self.judge, sim.dt_s
-        step, watch, off_line = link.step_frame, self.watch, self.offline.tick
+        step, off_line = link.step_frame, self.offline.tick
         n_steps = self.steps_per_tick
         # The off-line meter's grid, read here: an on-line tick (nearly all of them) is not
         # handed to the meter, but the last one is, before the next off-line tick.
         near, n_rows, n_cols, ox0, oy1, per_m = self.offline.grid()
         on_t = on_x = on_y = 0.0
         pending = False
-        laps = 0
+        self._laps = 0  # laps the judge had counted at the last check
         button = placed = False  # placed: the next stage's name comes with the next tick
         # One call a tick reads the robot and makes the firmware's Frame (t_s, ir_raw,
         # left_counts, right_counts, button), and the next advances the world and reads it
@@ -239,17 +241,8 @@ class _Run:
                 self.end_stage(t, self.entered, True, True)
                 self.race_over = True
                 return
-            if tick % CHECK_EVERY == 0:
-                if judge is not None and len(judge.crossings) != laps:
-                    laps = len(judge.crossings)
-                    watch.progress(t)
-                if watch.stalled(t, x, y):
-                    self.status, self.reason = STUCK, watch.reason(self.stage_name)
-                    return
-                lost_map = watch.too_many_points(link.points_mapped())
-                if lost_map:
-                    self.status, self.reason = STUCK, lost_map
-                    return
+            if tick % CHECK_EVERY == 0 and self._stuck(link, t, x, y):
+                return
             logged = tick % ticks_per_log == 0
             left, right = step(frame, logged)
             button = False
@@ -262,12 +255,7 @@ class _Run:
                 self.entered = True
                 self.goal_found = self.goal_found or not self.placed_once
             if running and now_stage != self.stage_name:
-                # The firmware moved on by itself (e.g. mapping done, it drives back).
-                self.end_stage(t, self.entered, False, True)
-                self.stage_name, self.stage_t0, self.stage_d0 = now_stage, t, self.distance
-                self.entered = False
-                watch.progress(t)
-                log.mark(t, f"{self.stage_name} stage")
+                self._next_stage(t, now_stage)
             if logged or not running:
                 if not logged:
                     link.refresh()
@@ -296,6 +284,30 @@ class _Run:
                 progress(t, self.stage_name, link)
             self.steps += n_steps
             x, y, heading, frame = drive_sense(n_steps, left, right, self.steps * dt, button)
+
+    def _stuck(self, link: Link, t: float, x: float, y: float) -> bool:
+        """The watchdog's checks, every CHECK_EVERY ticks: a new lap counts as progress;
+        no new ground for too long, or a map past its bound, ends the run stuck."""
+        judge, watch = self.judge, self.watch
+        if judge is not None and len(judge.crossings) != self._laps:
+            self._laps = len(judge.crossings)
+            watch.progress(t)
+        if watch.stalled(t, x, y):
+            self.status, self.reason = STUCK, watch.reason(self.stage_name)
+            return True
+        lost_map = watch.too_many_points(link.points_mapped())
+        if lost_map:
+            self.status, self.reason = STUCK, lost_map
+            return True
+        return False
+
+    def _next_stage(self, t: float, stage: str) -> None:
+        """The firmware moved on by itself (e.g. mapping done, it drives back)."""
+        self.end_stage(t, self.entered, False, True)
+        self.stage_name, self.stage_t0, self.stage_d0 = stage, t, self.distance
+        self.entered = False
+        self.watch.progress(t)
+        self.log.mark(t, f"{self.stage_name} stage")
 
     def _stage_over(self, link: Link, t: float, x: float, y: float) -> bool:
         """The firmware stopped: end the stage; True when the robot is put back on the start

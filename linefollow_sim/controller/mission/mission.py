@@ -32,7 +32,6 @@ from linefollow_sim.controller.mission.turning import BackUpPhase, StopPhase, Tu
 from linefollow_sim.controller.navigation import HandRuleNavigator, Navigator, StopAtFirstDeadEnd
 from linefollow_sim.controller.odometry import Odometry
 from linefollow_sim.controller.planning import TimeModel
-from linefollow_sim.controller.preference import PreferenceNavigator
 from linefollow_sim.controller.segments import START, Segment, SegmentRecorder
 from linefollow_sim.controller.tape_end import TapeEndLocator
 from linefollow_sim.controller.vocab import EXPLORE, EXPLORED, FAST, LEFT, LOST, RIGHT, RUNNING
@@ -43,7 +42,9 @@ def navigator_for(params: MissionParams) -> Navigator:
     algorithm = params.algorithm
     if algorithm == "mapping":
         return MappingNavigator(params.mapping)
-    if algorithm == "preference":
+    if algorithm == "preference":  # Section II's solver: loaded only for its own runs
+        from linefollow_sim.controller.preference import PreferenceNavigator
+
         return PreferenceNavigator(params.preference)
     if algorithm == "measure-line":
         return StopAtFirstDeadEnd(params.stop_at_point)
@@ -156,7 +157,13 @@ class Mission:
         self.now = 0.0
         self.edge_s = 0.0
         self._tick_s = 0.0
-        # The phases; each keeps its own state.
+        self._build_phases(params)
+        self.phase = "calibrate"
+        self._current: Phase = self.following  # once calibrated
+
+    def _build_phases(self, params: MissionParams) -> None:
+        """The phases; each keeps its own state. The race's and the contest's are made
+        (and their modules loaded) for their own algorithm only."""
         self.calibrating = CalibratePhase(params.calibrate_sweep_rad)
         self.following = FollowPhase()
         self.crossing = CrossingPhase()
@@ -193,8 +200,6 @@ class Mission:
             Idle("lost"),
         ) + tuple(extra):
             self._phases[ph.name] = ph
-        self.phase = "calibrate"
-        self._current: Phase = self.following  # once calibrated
 
     # -- the contract ------------------------------------------------------------------
     # ``done`` (stopped for good: finished, or failed) and ``waiting_for_start`` (the
