@@ -236,13 +236,20 @@ def build_spec(options: RunOptions) -> RunSpec:
 
 def check_algorithm_fits(maze: Maze, firmware: FirmwareSpec) -> None:
     """The built-in race needs a circuit (a track with ``laps``): refused on anything else,
-    where it could never finish; and a contest floor (a start box) needs the follow mode:
-    the maze algorithms read its box edges as junctions."""
+    where it could never finish; a contest floor (a start box) needs the follow mode: the
+    maze algorithms read its box edges as junctions; and the follow mode needs a stop box
+    to stop in."""
     algorithm = firmware.mission_params().algorithm if firmware.builtin else None
     if algorithm not in (None, "follow") and maze.box("start") is not None:
         raise ParamsError(
             f"{maze.source}: a contest floor (a start box): --algorithm {algorithm} reads its "
             "box edges as junctions and cannot follow it; use --algorithm follow"
+        )
+    if algorithm == "follow" and maze.box("stop") is None:
+        raise ParamsError(
+            f"{maze.source}: --algorithm follow follows a contest's line to its stop box; "
+            "this floor has none (a [[boxes]] table with role = 'stop'): for a maze use "
+            "mapping, preference, left-hand or right-hand"
         )
     if algorithm == "race" and not maze.laps:
         raise ParamsError(

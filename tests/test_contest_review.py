@@ -165,3 +165,10 @@ def test_the_stop_box_line_test_is_exact_and_one_step_a_segment():
     grazing = [[(corner[0] - 1.0, corner[1] + 1e-9), (corner[0] + 1.0, corner[1] + 1e-9)]]
     assert holds_line(box, across) and not holds_line(box, beside)
     assert not holds_line(box, grazing)
+
+
+def test_the_follow_mode_on_a_floor_without_a_stop_box_is_refused(tmp_path, capsys):
+    argv = ["run", str(MAZES / "corners.toml"), "--algorithm", "follow", "--out", str(tmp_path)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "corners.toml" in err and "stop box" in err and "Traceback" not in err
