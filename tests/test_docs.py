@@ -150,7 +150,7 @@ def test_the_single_runs_shown_run(tmp_path, monkeypatch, capsys):
     from linefollow_sim.cli import main
 
     monkeypatch.chdir(tmp_path)
-    shown = ("run", "check", "show", "params", "export", "import")
+    shown = ("generate", "run", "check", "show", "params", "export", "import")
     runs = [(p, a) for p, a in _shown_commands() if a[0] in shown]
     assert len(runs) >= 10
     for page, argv in runs:
