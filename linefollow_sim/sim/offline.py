@@ -55,10 +55,9 @@ def near_line_grid(maze: Maze, floor: Floor, reach_m: float) -> np.ndarray:
         if maze.end_zone_size_m > 0 and maze.stop_box is None:
             # The end zone is a painted square of tape: a robot over it is on the line
             # (the explorer crosses it to see whether the line goes on past the goal).
-            gx, gy = maze.points[maze.goal]
-            h = maze.end_zone_size_m / 2
-            c0, c1 = int((gx - h - x0) / CELL_M), int((gx + h - x0) / CELL_M)
-            r0, r1 = int((y1 - gy - h) / CELL_M), int((y1 - gy + h) / CELL_M)
+            zx0, zy0, zx1, zy1 = maze.end_zone_box_m()
+            c0, c1 = int((zx0 - x0) / CELL_M), int((zx1 - x0) / CELL_M)
+            r0, r1 = int((y1 - zy1) / CELL_M), int((y1 - zy0) / CELL_M)
             line[max(0, r0) : max(0, r1 + 1), max(0, c0) : max(0, c1 + 1)] = 1
     else:
         k = max(1, round(CELL_M / floor.resolution_m))
