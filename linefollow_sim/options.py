@@ -64,13 +64,40 @@ def _maze(options: RunOptions) -> Maze:
     return options.maze if isinstance(options.maze, Maze) else load_maze(options.maze)
 
 
-def build_mission(options: RunOptions) -> MissionParams:
-    """The built-in firmware's parameters: file, then calibration, settings, overrides."""
+def floor_algorithm(maze: Maze) -> str | None:
+    """The algorithm a floor calls for when the user names none: ``race`` on a circuit (a
+    track with ``laps``), ``follow`` on a contest floor (a stop box), ``None`` (the
+    parameters' default, mapping) on a maze."""
+    if maze.laps:
+        return "race"
+    if maze.box("stop") is not None:
+        return "follow"
+    return None
+
+
+def _algorithm_given(options: RunOptions) -> bool:
+    """Whether the user chose the algorithm: a flag, an override or the controller file."""
+    if any(k == "algorithm" for k, _ in options.settings):
+        return True
+    if any(k == "controller.algorithm" for k, _ in options.overrides):
+        return True
+    return bool(options.controller_file) and "algorithm" in read_toml(options.controller_file)
+
+
+def build_mission(options: RunOptions, maze: Maze | None = None) -> MissionParams:
+    """The built-in firmware's parameters: file, then calibration, settings, overrides.
+
+    Given the ``maze`` and no algorithm chosen by the user, the floor's own
+    (:func:`floor_algorithm`): a circuit is raced, a contest floor followed to its stop box.
+    """
     mission: Any = (
         load_params(MissionParams, options.controller_file)
         if options.controller_file
         else MissionParams()
     )
+    chosen = floor_algorithm(maze) if maze is not None else None
+    if chosen is not None and not _algorithm_given(options):
+        mission = mission.replace(algorithm=chosen)
     if options.calibration_file:
         mission = mission.replace(
             distance=load_params(DistanceCalibration, options.calibration_file)
@@ -215,7 +242,7 @@ def build_spec(options: RunOptions) -> RunSpec:
         _check_builtin_settings(options)
         if options.navigator:
             load_class(options.navigator, "navigator")  # a bad reference: now, not mid-run
-        mission = build_mission(options)
+        mission = build_mission(options, maze)
         _warn_calibration_follower(mission)
         firmware = FirmwareSpec(BUILTIN, mission, options.navigator)
     else:

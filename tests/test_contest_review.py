@@ -143,12 +143,12 @@ def test_check_does_not_offer_the_maze_algorithms_on_a_contest_floor(capsys):
     assert "goal T (the stop box)" in out and "for --algorithm follow, not the maze" in out
 
 
-@pytest.mark.parametrize("algorithm", [None, "preference", "left-hand"])
+@pytest.mark.parametrize("algorithm", ["mapping", "preference", "left-hand"])
 def test_the_maze_algorithms_are_refused_on_a_contest_floor(algorithm, tmp_path, capsys):
-    # Without --algorithm follow the default mapping turned onto the start box's edge and
-    # failed off_line 3.5 s in, with no word of why.
+    # A maze algorithm turned onto the start box's edge and failed off_line 3.5 s in, with
+    # no word of why. (Naming none, the floor's own is taken: tests/test_floor_algorithm.py.)
     argv = ["run", str(MAZES / "contest" / "contest_19mm.toml"), "--out", str(tmp_path / "r")]
-    assert main(argv + (["--algorithm", algorithm] if algorithm else [])) == 2
+    assert main(argv + ["--algorithm", algorithm]) == 2
     err = capsys.readouterr().err
     assert "contest_19mm.toml" in err and "use --algorithm follow" in err
     assert not (tmp_path / "r" / "report.json").exists()

@@ -108,7 +108,7 @@ def add_builtin_options(p: argparse.ArgumentParser, mapping: bool = True) -> Non
         default=None,
         help="how the robot explores: Section III mapping (any maze), the Section II "
         "preference array, or a wall follower with Pololu's path reduction "
-        "(default: mapping)",
+        "(default: race on a circuit, follow on a contest floor, else mapping)",
     )
     g.add_argument(
         "--navigator",
