@@ -81,7 +81,7 @@ def _algorithm_given(options: RunOptions) -> bool:
         return True
     if any(k == "controller.algorithm" for k, _ in options.overrides):
         return True
-    return bool(options.controller_file) and "algorithm" in read_toml(options.controller_file)
+    return options.controller_file is not None and "algorithm" in read_toml(options.controller_file)
 
 
 def build_mission(options: RunOptions, maze: Maze | None = None) -> MissionParams:
