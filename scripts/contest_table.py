@@ -86,7 +86,8 @@ def floors(seeds: int, follower: str, robot: RobotParams) -> int:
     print("| floor | ok | time, mean (worst) s | most off-line s | longest gap bridged cm |")
     print("| --- | --- | --- | --- | --- |")
     total = 0
-    for path in sorted(FLOORS.glob("*.toml")):
+    paths = sorted(FLOORS.glob("*.toml"))
+    for path in paths:
         maze = load_maze(path)
         firmware = FirmwareSpec("builtin", MissionParams(algorithm="follow", follower=follower))
         ok, times, off, gaps = 0, [], 0.0, 0.0
@@ -104,7 +105,7 @@ def floors(seeds: int, follower: str, robot: RobotParams) -> int:
             f"| {path.stem} | {ok} of {seeds} | {mean:.2f} ({max(times):.2f}) | "
             f"{off:.2f} | {gaps:.1f} |"
         )
-    print(f"{follower}: {total} of {3 * seeds} ok")
+    print(f"{follower}: {total} of {len(paths) * seeds} ok")
     return total
 
 

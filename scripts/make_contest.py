@@ -3,8 +3,10 @@
 The rules' sizes: a 25 x 40 cm start box and stop box (outlines of tape), a line 15-25 mm
 wide, 25 cm radius turns, a squiggle (two S-bends), gaps up to 40 mm and a dashed
 stretch, a fork stub (a dead end of 7-8 cm leaving the line at 35 degrees) and a fake
-parallel line 25-40 mm clear of the line. Maze format v2 with the contest extras (see
-docs/contest.md). Run: ``python scripts/make_contest.py`` (deterministic: no randomness).
+parallel line 25-40 mm clear of the line; and contest_cross.toml, a line that loops back
+over itself (a right-angle crossing, met twice) with a gap just past the crossing. Maze
+format v2 with the contest extras (see docs/contest.md). Run:
+``python scripts/make_contest.py`` (deterministic: no randomness).
 """
 
 from __future__ import annotations
@@ -90,12 +92,74 @@ heading = 0
 """
 
 
+# The crossing floor: the line loops back over itself at right angles (X, met twice:
+# heading east, then south), with a 3 cm gap just past the second crossing.
+CROSS_POINTS = {
+    "S": (10, 30),
+    "X": (100, 30),
+    "P": (150, 30),
+    "Q": (175, 55),
+    "Q2": (175, 85),
+    "R": (150, 110),
+    "R2": (125, 110),
+    "U": (100, 85),
+    "V": (100, -15),
+    "W": (125, -40),
+    "T": (300, -40),
+}
+CROSS_EDGES = [("S", "X"), ("X", "P"), ("Q", "Q2"), ("R", "R2"), ("U", "X"), ("X", "V"), ("W", "T")]
+CROSS_CURVES = [
+    ("P", "Q", "east", "north"),  # 25 cm turns
+    ("Q2", "R", "north", "west"),
+    ("R2", "U", "west", "south"),
+    ("V", "W", "south", "east"),
+]
+
+
+def crossing_toml() -> str:
+    """The crossing floor's TOML text (19 mm line)."""
+    pts = "\n".join(f"{k} = [{x}, {y}]" for k, (x, y) in CROSS_POINTS.items())
+    edges = ", ".join(f'["{a}", "{b}"]' for a, b in CROSS_EDGES)
+    curves = ", ".join(f'["{a}", "{b}", "{u}", "{v}"]' for a, b, u, v in CROSS_CURVES)
+    text = "19 mm line crossing itself at right angles, a 3 cm gap past the crossing"
+    return f"""# A line-follower contest's floor (written by scripts/make_contest.py: do not edit).
+# {text}. Run: linefollow-sim run mazes/contest/contest_cross.toml --out runs/c
+version = 2
+name = "contest_cross"
+description = "contest floor: {text}"
+line_width = 1.9
+start = "S"
+goal = "T"
+edges = [{edges}]
+curves = [{curves}]
+gaps = [["X", "V", 12, 3]]
+
+[[boxes]]
+role = "start"
+centre = [20, 30]
+size = [25, 40]
+heading = 0
+
+[[boxes]]
+role = "stop"
+centre = [290, -40]
+size = [25, 40]
+heading = 0
+
+[points]
+{pts}
+"""
+
+
 def main() -> None:
     OUT.mkdir(parents=True, exist_ok=True)
     for floor in FLOORS:
         path = OUT / f"{floor[0]}.toml"
         path.write_text(floor_toml(*floor))
         print(path)
+    path = OUT / "contest_cross.toml"
+    path.write_text(crossing_toml())
+    print(path)
 
 
 if __name__ == "__main__":

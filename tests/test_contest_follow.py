@@ -123,9 +123,13 @@ def test_the_box_outlines_do_not_steer_the_follower():
         heading = np.degrees(np.abs(np.angle(np.exp(1j * log.heading_rad[near]))))
         assert heading.max() < 3.0, (edge_x, heading.max())
     # Counting the edges is what stops it in the stop box: told the start box's exit is
-    # the stop box's entry, it stops in between.
-    early = run_builtin(small(), 0, algorithm="follow", contest=ContestParams(start_edges=0))
+    # the stop box's entry, and not to look past a bar, it stops in between; looking
+    # past it, it sees the line go on (a crossing, as far as it knows) and finishes.
+    told = ContestParams(start_edges=0, check_far_side=False)
+    early = run_builtin(small(), 0, algorithm="follow", contest=told)
     assert early.status == "wrong_stop" and "cm out" in early.reason
+    looked = run_builtin(small(), 0, algorithm="follow", contest=ContestParams(start_edges=0))
+    assert looked.status == "ok" and looked.firmware["follow"]["crossings"] == 1
 
 
 def _image_track(tmp_path, bend: bool = False):

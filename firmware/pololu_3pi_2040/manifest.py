@@ -52,6 +52,7 @@ package(
         "controller/mission/phase.py",
         "controller/mission/race.py",
         "controller/mission/race_profile.py",
+        "controller/mission/stop_box.py",
         "controller/mission/turning.py",
         "controller/navigation.py",
         "controller/odometry.py",

@@ -4,10 +4,10 @@ On the line (the truth, never shown to the firmware): some of the line lies with
 ``reach_m`` of the chassis centre (the axle midpoint, the body's origin), ``reach_m`` being
 the chassis' half width: the line runs under the robot, as contests judge it. The line is
 the track's graph drawn as its centre lines (gaps bridged, decoy tape and box outlines not
-counted) with a maze's end zone square, or, on an image track without a graph, every
-pixel of tape in the picture. The test is a look-up in a grid of ``CELL_M`` squares made
-once per run (the squares within ``reach_m`` of the line), so that a tick costs a few
-operations.
+counted) with a maze's end zone square or a contest's stop box, or, on an image track
+without a graph, every pixel of tape in the picture. The test is a look-up in a grid of
+``CELL_M`` squares made once per run (the squares within ``reach_m`` of the line), so that
+a tick costs a few operations.
 
 :class:`OffLineMeter` is fed every control tick (like the race judge) and counts the time
 and the true distance driven off the line, and the longest spell. Where the track is
@@ -59,6 +59,14 @@ def near_line_grid(maze: Maze, floor: Floor, reach_m: float) -> np.ndarray:
             c0, c1 = int((zx0 - x0) / CELL_M), int((zx1 - x0) / CELL_M)
             r0, r1 = int((y1 - zy1) / CELL_M), int((y1 - zy0) / CELL_M)
             line[max(0, r0) : max(0, r1 + 1), max(0, c0) : max(0, c1 + 1)] = 1
+        box = maze.stop_box
+        if box is not None:
+            # Inside the stop box the robot is where the course ends (the line may stop
+            # short of its far side, and a robot stops, or backs, to the box's centre).
+            corners = [((x - x0) / CELL_M, (y1 - y) / CELL_M) for x, y in box.corners()]
+            cv2.fillPoly(
+                line, [np.round(np.asarray(corners) * 16).astype(np.int32)], 1, cv2.LINE_8, 4
+            )
     else:
         k = max(1, round(CELL_M / floor.resolution_m))
         cov = floor.coverage > 127

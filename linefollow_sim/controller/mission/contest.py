@@ -16,7 +16,9 @@ junctions, no map. What the contest's floor puts in its way, and what the firmwa
   start box, so the first edge is the start box's exit (``start_edges``); the next is the
   stop box's entry, and the robot stops with its axle at the box's centre (the rules' box
   length ``box_length_m``, known to the firmware as a rule, as the end zone's size is):
-  status ``finished``. A wide dark area (dark for longer than ``edge_max_m``: a filled
+  status ``finished``. With ``check_far_side`` a bar after the start box's is the stop
+  box's only once its far side is seen; otherwise it was the line crossing itself
+  (:mod:`.stop_box`). A wide dark area (dark for longer than ``edge_max_m``: a filled
   stop box, an end zone) is where it stops too, its axle half the rules' end zone
   (``end_zone_size_m``) into it.
 """
@@ -25,6 +27,7 @@ import math
 
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.mission.phase import Phase
+from linefollow_sim.controller.mission.stop_box import BACK_DUTY, STOPPING_M, StopBoxCheck
 from linefollow_sim.controller.navigation import Navigator
 from linefollow_sim.controller.params import Param, Params
 from linefollow_sim.controller.vocab import FINISHED
@@ -71,6 +74,11 @@ class ContestParams(Params):
             "box_length_m", 0.40, "m", "the rules' stop box length along the line", lo=0.05,
             hi=5.0,
         ),
+        Param(
+            "check_far_side", True, "", "a bar is the stop box's entry only when its far "
+            "edge or the line's end follows within box_length_m (false: the first bar after "
+            "the start box's; a course that crosses itself then stops at the crossing)",
+        ),
     )  # fmt: skip
     duty: float
     gap_m: float
@@ -80,6 +88,7 @@ class ContestParams(Params):
     stub_m: float
     start_edges: int
     box_length_m: float
+    check_far_side: bool
 
 
 class FollowNavigator(Navigator):
@@ -130,6 +139,7 @@ class ContestPhase(Phase):
         self.settle = False  # between the back-out's stages: wait for the wheels to stop
         self.backs = 0  # stubs backed out of
         self.search_rad: float | None = None  # rotation where the back-out's turn began
+        self.box = StopBoxCheck()  # a bar that may be the stop box's entry, or a crossing
 
     def _position(self, m, s: float, mask: int, offset) -> float | None:  # noqa: ANN001
         """The line's position (m, left +) from the run of dark sensors nearest its last
@@ -223,7 +233,9 @@ class ContestPhase(Phase):
     def step(self, m, t: float, s: float, mask: int, offset) -> Command:  # noqa: ANN001
         c = m.p.contest
         odo = m.odo
-        if self.stop_at is not None and s >= self.stop_at:
+        box = self.box
+        stop_at = self.stop_at
+        if stop_at is not None and (s <= stop_at if box.backing else s >= stop_at):
             # Done only once no wheel has turned a count over the speed window: the
             # window lags the wheels, and the stop box is judged by the true speed
             # against the same stopped_mps (it saw 0.021 m/s when done at 0.02).
@@ -232,6 +244,8 @@ class ContestPhase(Phase):
             m.status = FINISHED
             m.go("done")
             return STOP
+        if box.backing:  # past the stop box's centre when its far side was seen: back to it
+            return self._back_to_centre(m)
         if self.back_stage is not None:  # backing out of a stub
             cmd = self._back_out(m, s, mask)
             if cmd is not None:
@@ -245,6 +259,8 @@ class ContestPhase(Phase):
                 m.axis.hold(s, odo.rotation_rad)
             self.dark_full = self.dark_full or mask == m.all_sensors
             dark_from = self.dark_from
+            if box.far_edge(dark_from, c.box_length_m):
+                self.stop_at = box.found(s)
             if self.stop_at is None and s - dark_from > c.edge_max_m:
                 # A wide dark area: a filled stop box (or an end zone), whose far side
                 # may come soon: stop with the axle half the rules' end zone in.
@@ -257,7 +273,7 @@ class ContestPhase(Phase):
             # that end (a 19 mm line covers three of the 3pi+'s five sensors).
             if s - self.dark_from <= c.edge_max_m and self.stop_at is None and self.dark_full:
                 self.edges += 1
-                if self.edges > c.start_edges:
+                if self.edges > c.start_edges and not box.waiting():
                     self._stop_box(m, self.dark_from)
             self.dark_from = None
             self.tail_to = s + m.p.line_width_m
@@ -272,6 +288,8 @@ class ContestPhase(Phase):
             if gap_from is None:
                 gap_from = self.gap_from = m.edge_s
                 m.axis.hold(s, odo.rotation_rad)
+            if s - gap_from > c.gap_m and box.waiting():
+                self.stop_at = box.found(s)  # the line ended past a bar: the stop box
             if s - gap_from > c.gap_m and self.stop_at is None:
                 fork = self.fork_s
                 near = fork is not None and gap_from - fork < c.stub_m
@@ -288,8 +306,14 @@ class ContestPhase(Phase):
                     return STOP
                 return m.fail("lost the line: no tape for " + str(round(c.gap_m * 100, 1)) + " cm")
             return m.hold_axis(c.duty)
+        if box.line_goes_on(s, c.box_length_m):
+            self.edges -= 1  # the bar was the line crossing itself
+            self.longest_gap_m = max(self.longest_gap_m, box.gap_m)
         if self.gap_from is not None:
-            self.longest_gap_m = max(self.longest_gap_m, s - self.gap_from)
+            if box.waiting():  # a gap of the course, or tape beyond the line's end in a box
+                box.gap_m = max(box.gap_m, s - self.gap_from)
+            else:
+                self.longest_gap_m = max(self.longest_gap_m, s - self.gap_from)
             self.gap_from = None
         elif c.keep_to_line:
             # The line moves across the array no faster than the robot drives along it
@@ -364,15 +388,27 @@ class ContestPhase(Phase):
 
     def _stop_box(self, m, edge_s: float) -> None:  # noqa: ANN001
         """The stop box's entry seen at ``edge_s`` (the array at its near edge): stop with
-        the axle at the box's centre."""
+        the axle at the box's centre, or (``check_far_side``) look for its far side first."""
         c = m.p.contest
-        self.stop_at = (
-            edge_s + m.p.line_width_m / 2 + c.box_length_m / 2 + m.g.sensor_offset_m - 0.02
-        )
+        centre = edge_s + m.p.line_width_m / 2 + c.box_length_m / 2 + m.g.sensor_offset_m
+        if c.check_far_side:
+            self.box.begin(edge_s, centre)
+        else:
+            self.stop_at = centre - STOPPING_M
+
+    def _back_to_centre(self, m) -> Command:  # noqa: ANN001
+        """Stop, then reverse on the heading held to the stop box's centre."""
+        box = self.box
+        if not box.moving_back:
+            if abs(m.speed.mps) > m.p.stopped_mps:
+                return STOP
+            box.moving_back = True
+        return m.hold_axis(-BACK_DUTY)
 
     def report(self) -> dict:
         return {
             "box_edges": self.edges,
+            "crossings": self.box.crossings,
             "stubs_backed_out": self.backs,
             "stop_box_seen": self.stop_at is not None,
             "longest_gap_cm": round(self.longest_gap_m * 100, 2),
