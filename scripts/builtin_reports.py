@@ -4,7 +4,8 @@
     python scripts/builtin_reports.py --check before.json      # after: exit 1 on a difference
 
 Runs ``simulate(RunSpec(load_maze(maze), seed=seed))`` (the default built-in firmware,
-mapping with PID, records on) and a Section II bang-bang run, builds each report and drops
+mapping with PID, records on), a Section II bang-bang run and two follow-mode runs on
+contest floors, builds each report and drops
 what is not the run's own (``wall_time_s``, ``spec``, ``generator``). ``--check`` compares
 the rest with the saved reports, key for key, floats with ``==`` (bit-identical on the
 same CPython), and names the first keys that differ.
@@ -37,6 +38,12 @@ def runs() -> list[tuple[str, Any]]:
     params = MissionParams(algorithm="preference", follower="bangbang")
     maze = load_maze(ROOT / "mazes" / "tree_deep.toml")
     out.append(("tree_deep/bangbang", RunSpec(maze, seed=2, firmware=FirmwareSpec(params=params))))
+    # The follow mode: a crossing, a stop box backed into; a stub and gaps (bang-bang).
+    for name, follower in (("contest_cross", "pid"), ("contest_19mm", "bangbang")):
+        params = MissionParams(algorithm="follow", follower=follower)
+        maze = load_maze(ROOT / "mazes" / "contest" / f"{name}.toml")
+        spec = RunSpec(maze, seed=SEED, firmware=FirmwareSpec(params=params))
+        out.append((f"{name}/{follower}", spec))
     return out
 
 
