@@ -53,6 +53,7 @@ package(
         "controller/mission/race.py",
         "controller/mission/race_profile.py",
         "controller/mission/stop_box.py",
+        "controller/mission/stub_back_out.py",
         "controller/mission/turning.py",
         "controller/navigation.py",
         "controller/odometry.py",

@@ -28,6 +28,7 @@ import math
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.mission.stop_box import BACK_DUTY, STOPPING_M, StopBoxCheck
+from linefollow_sim.controller.mission.stub_back_out import SEARCH, StubBackOut
 from linefollow_sim.controller.navigation import Navigator
 from linefollow_sim.controller.params import Param, Params
 from linefollow_sim.controller.vocab import FINISHED
@@ -100,14 +101,6 @@ class FollowNavigator(Navigator):
         raise ValueError("the follow mode has no junctions to choose at")
 
 
-AIM, BACK, ALIGN, SEARCH = "aim", "back", "align", "search"  # backing out of a stub
-
-
-def _wrap(angle_rad: float) -> float:
-    """The angle within +-pi."""
-    return math.atan2(math.sin(angle_rad), math.cos(angle_rad))
-
-
 WIDE = 1e9  # _position: a run too wide to be the line (hold the heading, keep the track)
 
 
@@ -134,11 +127,7 @@ class ContestPhase(Phase):
         # The odometry's (x m, y m) of the line 3 cm before the fork, and the line's
         # heading there (rad): where a stub taken is backed out to.
         self.fork_pose: tuple | None = None
-        self.back_stage: str | None = None  # backing out of a stub: AIM, BACK, ALIGN, SEARCH
-        self.back_dir = (0.0, 0.0)  # BACK: the way from the goal to the robot when it began
-        self.settle = False  # between the back-out's stages: wait for the wheels to stop
-        self.backs = 0  # stubs backed out of
-        self.search_rad: float | None = None  # rotation where the back-out's turn began
+        self.out = StubBackOut()  # backing out of a stub taken
         self.box = StopBoxCheck()  # a bar that may be the stop box's entry, or a crossing
 
     def _position(self, m, s: float, mask: int, offset) -> float | None:  # noqa: ANN001
@@ -246,7 +235,7 @@ class ContestPhase(Phase):
             return STOP
         if box.backing:  # past the stop box's centre when its far side was seen: back to it
             return self._back_to_centre(m)
-        if self.back_stage is not None:  # backing out of a stub
+        if self.out.stage is not None:  # backing out of a stub
             cmd = self._back_out(m, s, mask)
             if cmd is not None:
                 return cmd
@@ -293,14 +282,11 @@ class ContestPhase(Phase):
             if s - gap_from > c.gap_m and self.stop_at is None:
                 fork = self.fork_s
                 near = fork is not None and gap_from - fork < c.stub_m
-                if near and self.fork_pose is not None and self.backs < 10:
+                if near and self.fork_pose is not None and self.out.can_begin():
                     # The tape ended soon after a fork: a stub was taken. Back out to
                     # the line before the fork and take the other tape.
-                    self.back_stage = AIM
-                    self.settle = True
-                    self.search_rad = odo.rotation_rad
+                    self.out.begin(odo.rotation_rad)
                     self.prefer = self.fork_side
-                    self.backs += 1
                     self.gap_from = None
                     self.fork_s = None
                     return STOP
@@ -328,59 +314,16 @@ class ContestPhase(Phase):
         return Command(left, right)
 
     def _back_out(self, m, s: float, mask: int) -> Command | None:  # noqa: ANN001
-        """Back out of a stub to the line 3 cm before the fork (``fork_pose``, by the
-        odometry), in stages: AIM (turn in place, the tail towards that point), BACK
-        (reverse to it, steering the tail at it), ALIGN (turn in place to the line's
-        heading there), SEARCH (turn towards the other tape until the array sees tape).
-        Backing straight along the stub would take the robot past the fork to the line's
-        side. None when back on the line."""
-        odo = m.odo
-        rot = odo.rotation_rad
-        if self.settle:
-            if abs(m.speed.mps) > m.p.stopped_mps:
-                return STOP
-            self.settle = False
-        x, y, line = self.fork_pose  # type: ignore[misc]
-        vx, vy = odo.x_m - x, odo.y_m - y  # from the goal to the axle
-        dist = math.sqrt(vx * vx + vy * vy)
-        # The heading that puts the tail towards the goal (0 when on it).
-        aim = _wrap(math.atan2(vy, vx) - math.pi / 2 - rot) if dist > 0.02 else 0.0
-        stage = self.back_stage
-        if abs(rot - self.search_rad) > 2 * m.p.max_search_rad:
-            return m.fail("backed out of a fork stub and found no line beside it")
-        turn = m.p.turn_slow_duty
-        if stage == AIM:
-            if abs(aim) > 0.05:
-                d = turn if aim > 0 else -turn
-                return Command(-d, d)
-            self.back_stage = BACK
-            self.back_dir = (vx / dist, vy / dist) if dist > 0.02 else (0.0, 0.0)
-            self.settle = True
-            return STOP
-        if stage == BACK:
-            if vx * self.back_dir[0] + vy * self.back_dir[1] > 0 and dist < 1.0:
-                u = max(-0.15, min(0.15, m.p.heading_gain_per_rad * aim))
-                return Command(-0.25 - u, -0.25 + u)
-            self.back_stage = ALIGN
-            self.settle = True
-            return STOP
-        if stage == ALIGN:
-            err = _wrap(line - rot)
-            if abs(err) > 0.03:
-                d = turn if err > 0 else -turn
-                return Command(-d, d)
-            self.back_stage = SEARCH
-            self.settle = True
-            return STOP
-        mid = self._middle(m, mask)
-        if mid is None:
-            d = turn * self.prefer
-            return Command(-d, d)
-        self.back_stage = None
-        self.search_rad = None
+        """A tick of backing out of a stub (:mod:`.stub_back_out`); None when back on the
+        line, which is then followed afresh."""
+        out = self.out
+        mid = self._middle(m, mask) if out.stage == SEARCH else None
+        cmd = out.step(m, self.fork_pose, self.prefer, mid)  # type: ignore[arg-type]
+        if cmd is not None or out.stage is not None:
+            return cmd
         self.gap_from = None
         self.fork_s = None
-        self.track = mid
+        self.track = mid  # type: ignore[assignment]
         self.prefer_to = s + m.p.contest.stub_m + 0.05
         m.axis.clear()
         m.follower.reset()
@@ -409,7 +352,7 @@ class ContestPhase(Phase):
         return {
             "box_edges": self.edges,
             "crossings": self.box.crossings,
-            "stubs_backed_out": self.backs,
+            "stubs_backed_out": self.out.backs,
             "stop_box_seen": self.stop_at is not None,
             "longest_gap_cm": round(self.longest_gap_m * 100, 2),
         }
