@@ -242,20 +242,7 @@ class ContestPhase(Phase):
         if self.prefer and s > self.prefer_to:
             self.prefer = 0
         if self._edge(m, mask):  # a box edge, or a filled box: hold the heading
-            if self.dark_from is None:
-                self.dark_from = m.edge_s
-                self.dark_full = False
-                m.axis.hold(s, odo.rotation_rad)
-            self.dark_full = self.dark_full or mask == m.all_sensors
-            dark_from = self.dark_from
-            if box.far_edge(dark_from, c.box_length_m):
-                self.stop_at = box.found(s)
-            if self.stop_at is None and s - dark_from > c.edge_max_m:
-                # A wide dark area: a filled stop box (or an end zone), whose far side
-                # may come soon: stop with the axle half the rules' end zone in.
-                lead = m.g.sensor_offset_m + m.p.end_zone_size_m / 2 - 0.01
-                self.stop_at = dark_from + lead
-            return m.hold_axis(c.duty)
+            return self._on_bar(m, s, mask)
         if self.dark_from is not None:
             # A box edge darkens the whole array at some point (met askew, one end
             # first): all but an end sensor throughout is a wide line with a stub at
@@ -273,25 +260,7 @@ class ContestPhase(Phase):
                 m.axis.hold(s, odo.rotation_rad)
             return m.hold_axis(c.duty)
         if pos is None:
-            gap_from = self.gap_from
-            if gap_from is None:
-                gap_from = self.gap_from = m.edge_s
-                m.axis.hold(s, odo.rotation_rad)
-            if s - gap_from > c.gap_m and box.waiting():
-                self.stop_at = box.found(s)  # the line ended past a bar: the stop box
-            if s - gap_from > c.gap_m and self.stop_at is None:
-                fork = self.fork_s
-                near = fork is not None and gap_from - fork < c.stub_m
-                if near and self.fork_pose is not None and self.out.can_begin():
-                    # The tape ended soon after a fork: a stub was taken. Back out to
-                    # the line before the fork and take the other tape.
-                    self.out.begin(odo.rotation_rad)
-                    self.prefer = self.fork_side
-                    self.gap_from = None
-                    self.fork_s = None
-                    return STOP
-                return m.fail("lost the line: no tape for " + str(round(c.gap_m * 100, 1)) + " cm")
-            return m.hold_axis(c.duty)
+            return self._on_gap(m, s)
         if box.line_goes_on(s, c.box_length_m):
             self.edges -= 1  # the bar was the line crossing itself
             self.longest_gap_m = max(self.longest_gap_m, box.gap_m)
@@ -312,6 +281,49 @@ class ContestPhase(Phase):
         m.axis.add(s, odo.rotation_rad, pos, odo.x_m, odo.y_m)
         left, right = m.follower.command(pos, t, odo)
         return Command(left, right)
+
+    def _on_bar(self, m, s: float, mask: int) -> Command:  # noqa: ANN001
+        """The whole array dark (a bar across the line, or a filled box): hold the heading."""
+        c = m.p.contest
+        box = self.box
+        if self.dark_from is None:
+            self.dark_from = m.edge_s
+            self.dark_full = False
+            m.axis.hold(s, m.odo.rotation_rad)
+        self.dark_full = self.dark_full or mask == m.all_sensors
+        dark_from = self.dark_from
+        if box.far_edge(dark_from, c.box_length_m):
+            self.stop_at = box.found(s)
+        if self.stop_at is None and s - dark_from > c.edge_max_m:
+            # A wide dark area: a filled stop box (or an end zone), whose far side
+            # may come soon: stop with the axle half the rules' end zone in.
+            lead = m.g.sensor_offset_m + m.p.end_zone_size_m / 2 - 0.01
+            self.stop_at = dark_from + lead
+        return m.hold_axis(c.duty)
+
+    def _on_gap(self, m, s: float) -> Command:  # noqa: ANN001
+        """No tape near the line's last position: a gap bridged on the heading held, the
+        line's end in a stop box, a stub taken (backed out of), or the line lost."""
+        c = m.p.contest
+        gap_from = self.gap_from
+        if gap_from is None:
+            gap_from = self.gap_from = m.edge_s
+            m.axis.hold(s, m.odo.rotation_rad)
+        if s - gap_from > c.gap_m and self.box.waiting():
+            self.stop_at = self.box.found(s)  # the line ended past a bar: the stop box
+        if s - gap_from > c.gap_m and self.stop_at is None:
+            fork = self.fork_s
+            near = fork is not None and gap_from - fork < c.stub_m
+            if near and self.fork_pose is not None and self.out.can_begin():
+                # The tape ended soon after a fork: a stub was taken. Back out to
+                # the line before the fork and take the other tape.
+                self.out.begin(m.odo.rotation_rad)
+                self.prefer = self.fork_side
+                self.gap_from = None
+                self.fork_s = None
+                return STOP
+            return m.fail("lost the line: no tape for " + str(round(c.gap_m * 100, 1)) + " cm")
+        return m.hold_axis(c.duty)
 
     def _back_out(self, m, s: float, mask: int) -> Command | None:  # noqa: ANN001
         """A tick of backing out of a stub (:mod:`.stub_back_out`); None when back on the
