@@ -129,13 +129,14 @@ def motors_report(result: RunResult) -> dict[str, Any]:
     return out
 
 
-def build_report(result: RunResult) -> dict[str, Any]:
-    """The report dictionary for one run (JSON-ready; deterministic but for wall time)."""
-    spec = result.spec
-    maze = spec.maze
-    geometry = spec.firmware_geometry()
-    record = FirmwareRecord.from_report(result.firmware)
+def _graded_junctions(
+    result: RunResult, record: FirmwareRecord
+) -> tuple[dict[str, list[dict[str, Any]]], dict[str, Any]]:
+    """The firmware's junctions by stage, each with its verdict against the truth, and the
+    grading (an image track without a graph: ungraded)."""
+    maze = result.spec.maze
     if maze.graph_known:
+        geometry = result.spec.firmware_geometry()
         grading = grade_junctions(
             maze,
             result.log,
@@ -163,6 +164,60 @@ def build_report(result: RunResult) -> dict[str, Any]:
                 "truth": truth,
             }
         )
+    return junctions, grading
+
+
+def _stages(
+    report: dict[str, Any],
+    result: RunResult,
+    junctions: dict[str, list[dict[str, Any]]],
+    grading: dict[str, Any],
+) -> None:
+    """The return and fast-run stages' sections, with their junctions."""
+    back = _stage_report(result, "return")
+    if back is not None:
+        back["junctions"] = junctions.get("return", [])
+        report["return"] = back
+    fast = _stage_report(result, "fast")
+    if fast is not None:
+        fast["junctions"] = junctions.get("fast", [])
+        fast["junction_grading"] = grading.get("fast")
+        report["fast_run"] = fast
+
+
+def _navigator(
+    report: dict[str, Any], result: RunResult, record: FirmwareRecord, grading: dict[str, Any]
+) -> None:
+    """The navigator's record: Section II's array, a hand rule's path, or the mapping's
+    points, map (in the maze's frame), plan and its grading against the true maze."""
+    maze = result.spec.maze
+    builtin = result.spec.firmware.builtin
+    nav_name, nav = record.navigator_name, record.navigator
+    if nav_name:
+        report["navigator"] = {"name": nav_name, "record": nav}
+    if builtin and nav_name == "preference":
+        report["preference"] = nav
+    elif builtin and nav_name in ("left-hand", "right-hand"):
+        report["hand_rule"] = nav
+    elif nav_name == "mapping" and "point" in nav:
+        report["explore"]["points"] = nav["point"]
+        report["map"] = map_in_maze_frame(maze, nav)
+        report["plan"] = _plan_report(nav.get("plan") or {})
+        report["mapping"] = {k: v for k, v in nav.items() if k != "plan"}
+        # An image track without a graph has no truth to grade a map against.
+        report["truth"] = (
+            grade_map(maze, nav, grading, GradingParams().map_tolerance_m)
+            if maze.graph_known
+            else None
+        )
+
+
+def build_report(result: RunResult) -> dict[str, Any]:
+    """The report dictionary for one run (JSON-ready; deterministic but for wall time)."""
+    spec = result.spec
+    maze = spec.maze
+    record = FirmwareRecord.from_report(result.firmware)
+    junctions, grading = _graded_junctions(result, record)
     explore = _stage_report(result, "explore") or {
         "sim_time_s": round(result.sim_time_s, 6),
         "distance_cm": _cm(result.distance_m),
@@ -176,8 +231,7 @@ def build_report(result: RunResult) -> dict[str, Any]:
             "junction_grading": grading.get("explore"),
         }
     )
-    builtin = spec.firmware.builtin
-    mission = spec.firmware.mission_params() if builtin else None
+    mission = spec.firmware.mission_params() if spec.firmware.builtin else None
     report: dict[str, Any] = {
         "schema_version": SCHEMA_VERSION,
         "generator": (
@@ -198,33 +252,8 @@ def build_report(result: RunResult) -> dict[str, Any]:
         "steps": result.steps,
         "explore": explore,
     }
-    back = _stage_report(result, "return")
-    if back is not None:
-        back["junctions"] = junctions.get("return", [])
-        report["return"] = back
-    fast = _stage_report(result, "fast")
-    if fast is not None:
-        fast["junctions"] = junctions.get("fast", [])
-        fast["junction_grading"] = grading.get("fast")
-        report["fast_run"] = fast
-    nav_name, nav = record.navigator_name, record.navigator
-    if nav_name:
-        report["navigator"] = {"name": nav_name, "record": nav}
-    if builtin and nav_name == "preference":
-        report["preference"] = nav
-    elif builtin and nav_name in ("left-hand", "right-hand"):
-        report["hand_rule"] = nav
-    elif nav_name == "mapping" and "point" in nav:
-        report["explore"]["points"] = nav["point"]
-        report["map"] = map_in_maze_frame(maze, nav)
-        report["plan"] = _plan_report(nav.get("plan") or {})
-        report["mapping"] = {k: v for k, v in nav.items() if k != "plan"}
-        # An image track without a graph has no truth to grade a map against.
-        report["truth"] = (
-            grade_map(maze, nav, grading, GradingParams().map_tolerance_m)
-            if maze.graph_known
-            else None
-        )
+    _stages(report, result, junctions, grading)
+    _navigator(report, result, record, grading)
     cal = mission.distance if mission is not None else DistanceCalibration()
     truths = segment_truth(maze, record.segments, grading)
     report["segments"] = segment_report(record, truths, cal)
@@ -233,12 +262,14 @@ def build_report(result: RunResult) -> dict[str, Any]:
         report["firmware_record_problems"] = record.problems
     if result.error:
         report["firmware_error"] = result.error
-    if result.race is not None:
-        report["race"] = result.race
-    if result.off_line is not None:
-        report["off_line"] = result.off_line
-    if result.stop_box is not None:
-        report["stop_box"] = result.stop_box
+    # The judges' sections, present where the floor has them.
+    for key, section in (
+        ("race", result.race),
+        ("off_line", result.off_line),
+        ("stop_box", result.stop_box),
+    ):
+        if section is not None:
+            report[key] = section
     report["end"] = end_report(result)
     report["score"] = score_report(report)
     report["robot_truth"] = result.truth
