@@ -203,8 +203,8 @@ def _pair(data: dict[str, Any], key: str, where: str, n: int) -> list[float]:
     return out
 
 
-def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
-    """Validate an image track table and build its :class:`Maze` (SI units)."""
+def _image_path(data: dict[str, Any], source: str) -> Path:
+    """The table's keys checked, and its picture's path (relative to the track file)."""
     where = source
     unknown = sorted(set(data) - KEYS)
     if unknown:
@@ -222,6 +222,47 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
     if not path.is_file():
         what = "not a regular file" if path.exists() else "no such file"
         raise MazeFormatError(f"{where}: image {image!r}: {what} ({path})")
+    return path
+
+
+def _reflectances(data: dict[str, Any], where: str, dark: bool) -> tuple[float, float]:
+    """(floor, tape) reflectances: the picture's polarity unless the file says otherwise
+    (a bright line, ``dark_is_tape = false``, is a white line on a black board)."""
+    floor_d, tape_d = (0.85, 0.05) if dark else (0.05, 0.85)
+    floor_r = (
+        _num(data, "floor_reflectance", where, 0.0, 1.0) if "floor_reflectance" in data else floor_d
+    )
+    tape_r = (
+        _num(data, "tape_reflectance", where, 0.0, 1.0) if "tape_reflectance" in data else tape_d
+    )
+    if tape_r == floor_r:
+        raise MazeFormatError(
+            f"{where}: 'tape_reflectance' must differ from 'floor_reflectance' (no line to see)"
+        )
+    return floor_r, tape_r
+
+
+def _graph(
+    data: dict[str, Any], where: str, start_cm: tuple[float, float], finish_cm: tuple[float, float]
+) -> tuple[dict[str, tuple[float, float]], list[tuple[str, str]], str, str]:
+    """(points cm, edges, start, goal): the file's graph over the picture, or none (the
+    start and finish points alone)."""
+    if "points" in data or "edges" in data:
+        from linefollow_sim.track.formats.maze import graph_part
+
+        points, edges = graph_part(data, where)
+        start = _named(points, start_cm, where, "start")
+        goal = _named(points, finish_cm, where, "finish")
+        _check_graph_path(points, edges, start, goal, where)
+        return points, edges, start, goal
+    return {"S": start_cm, "F": finish_cm}, [], "S", "F"
+
+
+def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
+    """Validate an image track table and build its :class:`Maze` (SI units)."""
+    where = source
+    path = _image_path(data, source)
+    name, image = data["name"], data["image"]
     mm = _num(data, "mm_per_px", where, 0.05, 50.0)
     threshold = _num(data, "threshold", where, 0.0, 255.0) if "threshold" in data else None
     dark = data.get("dark_is_tape", True)
@@ -268,35 +309,11 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
     if not laps and zone <= 0 and not any(b.role == "stop" for b in boxes):
         raise MazeFormatError(f"{where}: no end zone and no laps: a run could never finish")
     line = _num(data, "line_width", where, 0.3, 6.0) if "line_width" in data else 1.9
-    # The reflectances follow the picture: a bright line (dark_is_tape = false) is a white
-    # line on a black board unless the file says otherwise.
-    floor_d, tape_d = (0.85, 0.05) if dark else (0.05, 0.85)
-    floor_r = (
-        _num(data, "floor_reflectance", where, 0.0, 1.0) if "floor_reflectance" in data else floor_d
-    )
-    tape_r = (
-        _num(data, "tape_reflectance", where, 0.0, 1.0) if "tape_reflectance" in data else tape_d
-    )
-    if tape_r == floor_r:
-        raise MazeFormatError(
-            f"{where}: 'tape_reflectance' must differ from 'floor_reflectance' (no line to see)"
-        )
-    graph = "points" in data or "edges" in data
+    floor_r, tape_r = _reflectances(data, where, dark)
     cm = 0.01
     from linefollow_sim.track.formats.maze import imperfections_table
 
-    if graph:
-        from linefollow_sim.track.formats.maze import graph_part
-
-        points, edges = graph_part(data, where)
-        start, goal = (
-            _named(points, (sx, sy), where, "start"),
-            _named(points, (fx, fy), where, "finish"),
-        )
-        _check_graph_path(points, edges, start, goal, where)
-    else:
-        points = {"S": (sx, sy), "F": (fx, fy)}
-        edges, start, goal = [], "S", "F"
+    points, edges, start, goal = _graph(data, where, (sx, sy), (fx, fy))
     imperfections = imperfections_table(data, where)
     for key in ("gaps_per_m", "worn_edge_cm"):
         if imperfections is not None and getattr(imperfections, key):
