@@ -258,6 +258,24 @@ def _graph(
     return {"S": start_cm, "F": finish_cm}, [], "S", "F"
 
 
+def _boxes(
+    data: dict[str, Any], where: str, picture: TrackImage, start: tuple[float, float, float]
+) -> tuple[Any, ...]:
+    """The contest's boxes: found in the picture (``boxes = "find"``) or the file's own."""
+    from linefollow_sim.track.formats.extras import boxes_from, find_boxes
+
+    sx, sy, sdeg = start
+    if data.get("boxes") == "find":  # found in the picture
+        lw = _num(data, "line_width", where, 0.3, 6.0) if "line_width" in data else 1.9
+        mm = picture.mm_per_px
+        tape = picture.coverage(mm / 1000) > 127
+        return find_boxes(tape, mm, lw, (sx, sy, math.radians(sdeg)), where)
+    w_cm, h_cm = picture.width_m * 100, picture.height_m * 100
+    return boxes_from(
+        data, where, (0.0, 0.0, w_cm, h_cm), 0.0, f"the image: 0-{w_cm:g} x 0-{h_cm:g} cm", (sx, sy)
+    )
+
+
 def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
     """Validate an image track table and build its :class:`Maze` (SI units)."""
     where = source
@@ -289,23 +307,8 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
         if "finish_heading" in data
         else None
     )
-    from linefollow_sim.track.formats.extras import boxes_from, find_boxes
-
-    w_cm, h_cm = width_m * 100, height_m * 100
-    if data.get("boxes") == "find":  # found in the picture
-        lw = _num(data, "line_width", where, 0.3, 6.0) if "line_width" in data else 1.9
-        picture = TrackImage(str(path), mm, threshold, dark, width_m, height_m)
-        tape = picture.coverage(mm / 1000) > 127
-        boxes = find_boxes(tape, mm, lw, (sx, sy, math.radians(sdeg)), where)
-    else:
-        boxes = boxes_from(
-            data,
-            where,
-            (0.0, 0.0, w_cm, h_cm),
-            0.0,
-            f"the image: 0-{w_cm:g} x 0-{h_cm:g} cm",
-            (sx, sy),
-        )
+    picture = TrackImage(str(path), mm, threshold, dark, width_m, height_m)
+    boxes = _boxes(data, where, picture, (sx, sy, sdeg))
     if not laps and zone <= 0 and not any(b.role == "stop" for b in boxes):
         raise MazeFormatError(f"{where}: no end zone and no laps: a run could never finish")
     line = _num(data, "line_width", where, 0.3, 6.0) if "line_width" in data else 1.9
@@ -339,7 +342,7 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
         tape_reflectance=tape_r,
         imperfections=imperfections,
         data=copy.deepcopy(data),
-        image=TrackImage(str(path), mm, threshold, dark, width_m, height_m),
+        image=picture,
         start_heading_rad=math.radians(sdeg),
         laps=laps,
         finish_heading_rad=finish_heading,
