@@ -46,6 +46,13 @@ def add_generate(sub: argparse._SubParsersAction) -> None:
         help="share of the bendable places bent (corners rounded into curves, S-bends: a "
         "format v2 file), 0..1",
     )
+    p.add_argument(
+        "--angles",
+        type=bounded_float(0.0, 1.0, "--angles"),
+        default=0.0,
+        help="share of the right angles taken out (corners cut into lines at other angles, "
+        "dead ends swung 45 degrees, T junctions made Y junctions: a format v2 file), 0..1",
+    )
     p.add_argument("--seed", type=seed, default=0, help="seed of the maze's layout")
     p.add_argument("-o", "--out", type=Path, required=True, help="maze file to write")
 
@@ -55,13 +62,18 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from linefollow_sim.track.generate import generate_mapping, junction_count, write_maze_toml
 
     try:
-        data = generate_mapping(args.cols, args.rows, args.loops, args.seed, curves=args.curves)
+        data = generate_mapping(
+            args.cols, args.rows, args.loops, args.seed, curves=args.curves, angles=args.angles
+        )
     except ValueError as exc:
         raise ParamsError(str(exc)) from None
     write_maze_toml(args.out, data)
     maze = load_maze(args.out)  # what we wrote must load and validate
+    angled = sum(1 for p in maze.points if not maze.is_square(p)) if args.angles > 0 else 0
     print(
-        f"{args.out}: {len(maze.points)} points ({junction_count(maze)} junctions), "
+        f"{args.out}: {len(maze.points)} points ({junction_count(maze)} junctions"
+        + (f", {angled} with ways at other angles than 90 degrees" if angled else "")
+        + "), "
         f"{len(maze.edges)} edges ({len(maze.curves)} curved), "
         f"shortest path {maze.shortest_path_length_m() * 100:.0f} cm"
     )

@@ -32,7 +32,7 @@ from linefollow_sim.controller.segments import Segment
 from linefollow_sim.evaluation.records import EventRecord
 from linefollow_sim.sim.loop import StageResult
 from linefollow_sim.sim.runlog import RunLog
-from linefollow_sim.track.model import Maze, direction_number
+from linefollow_sim.track.model import Maze, direction_angle, direction_number, wrap_angle
 
 RELATIVE = {0: "straight", 1: "left", 3: "right"}  # (way - arrival) mod 4
 
@@ -52,7 +52,10 @@ class GradingParams:
 
 
 def true_ways(maze: Maze, point: str, arrival_dir: int) -> tuple[str, ...]:
-    """Relative ways out of ``point`` for a robot arriving heading ``arrival_dir`` (1..4)."""
+    """Relative ways out of ``point`` for a robot arriving heading ``arrival_dir`` (1..4)
+    (a point with a way at an angle: see :func:`true_ways_angled`)."""
+    if not maze.is_square(point):
+        return true_ways_angled(maze, point, direction_angle(arrival_dir))
     ways = []
     for d in maze.directions_at(point):
         rel = (d - arrival_dir) % 4
@@ -60,6 +63,23 @@ def true_ways(maze: Maze, point: str, arrival_dir: int) -> tuple[str, ...]:
             ways.append(RELATIVE[rel])
     order = ("left", "straight", "right")
     return tuple(w for w in order if w in ways)
+
+
+def true_ways_angled(maze: Maze, point: str, arrival_rad: float) -> tuple[str, ...]:
+    """Relative ways out of ``point`` at any angle for a robot arriving heading
+    ``arrival_rad``: each way named by the quarter it leaves in (straight within 45
+    degrees of the arrival heading, left or right up to 135 degrees off it; the way back
+    is not a way out). A 45-degree branch is a side way."""
+    ways = set()
+    for angle, _ in maze.ways_at(point):
+        rel = math.degrees(wrap_angle(angle - arrival_rad))
+        if abs(rel) < 45.0:
+            ways.add("straight")
+        elif 45.0 <= rel < 135.0:
+            ways.add("left")
+        elif -135.0 < rel <= -45.0:
+            ways.add("right")
+    return tuple(w for w in ("left", "straight", "right") if w in ways)
 
 
 def _visits(
@@ -122,8 +142,14 @@ def grade_junctions(
             for i, (vn, tv) in enumerate(visits):
                 if not used[i] and vn == name and abs(tv - te) <= p.time_window_s:
                     used[i] = True
-                    arrival = direction_number(math.cos(he), math.sin(he))
-                    truth = true_ways(maze, name, arrival)
+                    if maze.is_square(name):
+                        arrival = direction_number(math.cos(he), math.sin(he))
+                        truth = true_ways(maze, name, arrival)
+                    else:  # arrived along the way whose reverse is nearest the heading
+                        back = min(
+                            (abs(wrap_angle(a + math.pi - he)), a) for a, _ in maze.ways_at(name)
+                        )[1]
+                        truth = true_ways_angled(maze, name, back + math.pi)
                     row = {
                         "point": name,
                         "verdict": "ok" if ev.ways == truth else "wrong_type",

@@ -28,10 +28,15 @@ def generate_mapping(
     min_gap_cm: float = 20.0,
     max_gap_cm: float = 45.0,
     curves: float = 0.0,
+    angles: float = 0.0,
 ) -> dict:
     """The maze as a v1 file's table (cm), ready for ``maze_from_mapping`` or TOML; with
     ``curves`` above 0, a v2 table with that share of its bendable places bent (see
-    :func:`add_curves`)."""
+    :func:`add_curves`); with ``angles`` above 0, that share of its right angles taken
+    out (lines at other angles, Y junctions, 45-degree branches: see
+    :func:`linefollow_sim.track.angles.add_angles`), after the curves."""
+    if not 0.0 <= angles <= 1.0:
+        raise ValueError("angles must be a fraction between 0 and 1")
     if cols < 2 or rows < 2:
         raise ValueError("a generated maze needs at least 2 columns and 2 rows")
     if cols > MAX_GRID or rows > MAX_GRID:
@@ -124,16 +129,24 @@ def generate_mapping(
     edge_list = sorted({tuple(sorted((name[a], name[b]))) for a in alive for b in adj[a]})
     command = f"linefollow-sim generate --cols {cols} --rows {rows} --loops {loops:g} --seed {seed}"
     extra = f" --curves {curves:g}" if curves > 0 else ""
+    extra += f" --angles {angles:g}" if angles > 0 else ""
     data = {
         "name": f"generated-{cols}x{rows}-loops{loops:g}-seed{seed}"
-        + (f"-curves{curves:g}" if curves > 0 else ""),
+        + (f"-curves{curves:g}" if curves > 0 else "")
+        + (f"-angles{angles:g}" if angles > 0 else ""),
         "description": command + extra,
         "start": "S",
         "goal": "F",
         "edges": [list(e) for e in edge_list],
         "points": {name[n]: [xs[n[0]], ys[n[1]]] for n in alive},
     }
-    return add_curves(data, curves, seed) if curves > 0 else data
+    if curves > 0:
+        data = add_curves(data, curves, seed)
+    if angles > 0:
+        from linefollow_sim.track.angles import add_angles
+
+        data = add_angles(data, angles, seed)
+    return data
 
 
 # S-bends the generator draws: a sideways step of at least this much, and this share of
@@ -289,9 +302,12 @@ def add_curves(data: dict, share: float, seed: int) -> dict:
     return data
 
 
-def generate(cols: int, rows: int, loops: float, seed: int, curves: float = 0.0) -> Maze:
-    """A validated random maze (``curves``: the share of bendable places bent)."""
-    data = generate_mapping(cols, rows, loops, seed, curves=curves)
+def generate(
+    cols: int, rows: int, loops: float, seed: int, curves: float = 0.0, angles: float = 0.0
+) -> Maze:
+    """A validated random maze (``curves``: the share of bendable places bent; ``angles``:
+    the share of right angles taken out)."""
+    data = generate_mapping(cols, rows, loops, seed, curves=curves, angles=angles)
     return maze_from_mapping(data, f"<{data['name']}>")
 
 

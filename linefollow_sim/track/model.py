@@ -1,4 +1,11 @@
-"""The maze model: named points joined by straight, axis-aligned tape segments.
+"""The maze model: named points joined by tape: straight segments (along an axis, or in a
+v2 maze at any angle) and v2 curves.
+
+The ways out of a point are the directions its edges leave it in (:meth:`Maze.ways_at`,
+radians counter-clockwise from east); in a maze whose ways all run along the axes they
+are also the paper's absolute direction numbers (:meth:`Maze.directions_at`). Section III
+numbers ways only so that they increase in cyclic order ("Values can be different, but
+increment must be in a cyclic order"): ways at any angle are numbered by angle.
 
 All lengths are metres (the file's centimetres are converted on load). x points east,
 y north. A Maze is immutable and carries only what the file says; it is the simulator's
@@ -21,7 +28,9 @@ DIRECTION_VECTORS: dict[int, tuple[int, int]] = {1: (1, 0), 2: (0, 1), 3: (-1, 0
 
 
 class PointKind(StrEnum):
-    """What a robot meets at a point, from the number and layout of its edges."""
+    """What a robot meets at a point, from the number of its ways (Section III's Type is
+    that number less one): a T is any three ways (a Y junction, a 45-degree branch), a
+    cross any four."""
 
     DEAD_END = "dead_end"
     CORNER = "corner"
@@ -30,10 +39,26 @@ class PointKind(StrEnum):
 
 
 def direction_number(dx: float, dy: float) -> int:
-    """Absolute direction (1 east, 2 north, 3 west, 4 south) of an axis-aligned vector."""
+    """Absolute direction (1 east, 2 north, 3 west, 4 south) of an axis-aligned vector
+    (any other vector: the axis nearest it)."""
     if abs(dx) >= abs(dy):
         return 1 if dx > 0 else 3
     return 2 if dy > 0 else 4
+
+
+def direction_angle(direction: int) -> float:
+    """The heading (rad, counter-clockwise from east) of absolute direction 1..4."""
+    return (direction - 1) * math.pi / 2
+
+
+def wrap_angle(angle_rad: float) -> float:
+    """An angle in (-pi, pi]."""
+    a = math.fmod(angle_rad, 2 * math.pi)
+    if a > math.pi:
+        a -= 2 * math.pi
+    elif a <= -math.pi:
+        a += 2 * math.pi
+    return a
 
 
 @dataclass(frozen=True)
@@ -81,7 +106,10 @@ class Maze:
 
     def directions_at(self, point: str) -> dict[int, str]:
         """Absolute direction number -> neighbour, for every edge leaving ``point`` (a
-        curve: the direction it leaves in)."""
+        curve: the direction it leaves in). Only for points whose ways all run along the
+        axes (:meth:`is_square`); ValueError for one with a way at another angle."""
+        if not self.is_square(point):
+            raise ValueError(f"point '{point}' has a way at an angle: use ways_at")
         x, y = self.points[point]
         out = {}
         for n in self._adjacency[point]:
@@ -93,6 +121,31 @@ class Maze:
                 nx_, ny_ = self.points[n]
                 out[direction_number(nx_ - x, ny_ - y)] = n
         return out
+
+    def way_angle(self, point: str, n: str) -> float:
+        """The heading (rad, counter-clockwise from east, in [0, 2 pi)) the edge from
+        ``point`` to neighbour ``n`` leaves in (a curve: its end tangent)."""
+        if (point, n) in self.curves:
+            return direction_angle(self.curves[(point, n)][0])
+        if (n, point) in self.curves:
+            return direction_angle((self.curves[(n, point)][1] + 1) % 4 + 1)
+        (x, y), (nx_, ny_) = self.points[point], self.points[n]
+        return math.atan2(ny_ - y, nx_ - x) % (2 * math.pi)
+
+    def ways_at(self, point: str) -> tuple[tuple[float, str], ...]:
+        """(heading rad, neighbour) of every way out of ``point``, by heading from east
+        counter-clockwise: the ways numbered by angle in cyclic order."""
+        return tuple(sorted((self.way_angle(point, n), n) for n in self._adjacency[point]))
+
+    def is_square(self, point: str) -> bool:
+        """Whether every way out of ``point`` runs along an axis (v1's right angles)."""
+        quarter = math.pi / 2
+        return all(abs(a / quarter - round(a / quarter)) < 1e-9 for a, _ in self.ways_at(point))
+
+    @property
+    def angled(self) -> bool:
+        """Whether some way runs at another angle than along an axis (v2)."""
+        return not all(self.is_square(p) for p in self.points)
 
     def edge_polyline(self, a: str, b: str) -> list[tuple[float, float]]:
         """The tape's centre line from ``a`` to ``b`` (two points, or a curve's)."""
@@ -106,7 +159,7 @@ class Maze:
 
     def kind(self, point: str) -> PointKind:
         """The point's kind as a robot would classify it."""
-        dirs = self.directions_at(point)
+        dirs = self._adjacency[point]  # validation: no two leave the same way
         if len(dirs) == 1:
             return PointKind.DEAD_END
         if len(dirs) == 2:

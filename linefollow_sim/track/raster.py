@@ -265,6 +265,11 @@ def fill_segment(
     )
 
 
+def _axis_aligned(a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """Whether the straight a-b (m) runs along an axis (to a micrometre: a file's 1e-6 cm)."""
+    return abs(a[0] - b[0]) <= 1e-8 or abs(a[1] - b[1]) <= 1e-8
+
+
 def rasterise(
     maze: Maze,
     resolution_m: float = DEFAULT_RESOLUTION_M,
@@ -301,6 +306,11 @@ def rasterise(
         if (a, b) in maze.curves:
             draw_curve(floor, maze.edge_polyline(a, b), maze.line_width_m, curve_damage)
             continue
+        if not _axis_aligned(maze.points[a], maze.points[b]):
+            # A v2 straight at an angle: drawn (and damaged) as a curve's tape is, round
+            # ends on its points (the axis tapes there fill the junction's square).
+            draw_curve(floor, [maze.points[a], maze.points[b]], maze.line_width_m, curve_damage)
+            continue
         fill_segment(floor, maze.points[a], maze.points[b], half, half)
 
     def fill_end_zone() -> None:
@@ -318,7 +328,9 @@ def rasterise(
 
     if imp.gaps_per_m or imp.worn_edge_cm:
         segments = [
-            (maze.points[a], maze.points[b]) for a, b in maze.edges if (a, b) not in maze.curves
+            (maze.points[a], maze.points[b])
+            for a, b in maze.edges
+            if (a, b) not in maze.curves and _axis_aligned(maze.points[a], maze.points[b])
         ]
         sx, sy = maze.points[maze.start]
         damage_tape(

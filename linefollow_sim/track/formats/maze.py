@@ -1,14 +1,19 @@
-"""Maze file format v1 (TOML): loading and validation.
+"""Maze file formats v1 and v2 (TOML): loading and validation.
 
-A v1 maze is the paper's class: straight tape segments meeting at right angles. Every
+A v1 maze is the paper's class: straight tape segments meeting at right angles. A v2 maze
+may also bend its tape (``curves``) and run a straight edge at any angle, so that ways
+meet at other angles than 90 degrees (Y junctions, 45-degree branches): there no two ways
+at a point may be closer than :func:`min_way_angle_deg` (derived from the array's
+half-span and the tape's width), nor may a corner turn by less. Every
 rule below gives an error that names the file and the offending key, point or edge.
 Lengths in the file are centimetres (point coordinates times ``scale``); the model is SI.
 
 Rules, in the order they are checked: known keys only, every number finite and in range;
 points are [x, y] numbers within a kilometre and distinct; edges join two known points,
-once, along an axis; edges cross or touch only at a shared point, a point lies on no edge
-it does not end, tapes stay twice their width apart; no two edges leave a point the same
-way, no point joins two edges in a straight line; start and goal are different dead ends
+once, along an axis (v2: at any angle); edges cross or touch only at a shared point, a
+point lies on no edge it does not end, tapes stay twice their width apart; no two edges
+leave a point the same way (v2: nor closer than the least angle), no point joins two edges
+in a straight line (v2: nor bends by less than that angle); start and goal are different dead ends
 (the goal may instead lie in the middle of a straight line: a pass-through end zone);
 every point is connected to the start; the end zone holds only the goal's own edge; every
 edge is at least ``MIN_EDGE_CM`` long and any two points at least ``MIN_SEPARATION_CM``
@@ -42,6 +47,25 @@ MIN_SEPARATION_CM = 12.0  # the closest two points may be
 MAX_COORD_CM = 1e5  # a kilometre: larger is a typo (and no raster would hold it)
 MAX_POINTS = 20_000
 _EPS_CM = 1e-6
+# The array's half-span: the default robot's QTR-8A, 8 sensors at 9.525 mm (0.375 in), its
+# outermost sensor centres 3.5 pitches from the middle (robot/params.py; the format knows
+# no robot, tests/test_maze_angles.py checks the two agree).
+ARRAY_HALF_SPAN_CM = 3.5 * 0.9525
+MIN_WAY_ANGLE_RULE = (
+    "two tapes leaving a point must be a tape width apart, centre to centre, within the "
+    "array's half-span H of it: 2 asin(w / 2H), H = 3.33 cm"
+)
+
+
+def min_way_angle_deg(line_width_cm: float) -> float:
+    """The least angle between two ways at a point (degrees): two tapes of width ``w``
+    leaving a point at angle a have centre lines 2 r sin(a / 2) apart at r from it; the
+    array (half-span H) sees them as two only if they part by a tape width within its
+    reach, r = H: a >= 2 asin(w / 2H). 1.9 cm tape: 33.1 degrees (a 45-degree branch is
+    allowed, a 30-degree one not)."""
+    ratio = min(1.0, line_width_cm / (2.0 * ARRAY_HALF_SPAN_CM))
+    return math.degrees(2.0 * math.asin(ratio))
+
 
 Point = tuple[float, float]
 
@@ -71,6 +95,57 @@ def _seg_distance(a: Point, b: Point, c: Point, d: Point) -> float:
     gx = max(0.0, cx0 - ax1, ax0 - cx1)
     gy = max(0.0, cy0 - ay1, ay0 - cy1)
     return math.hypot(gx, gy)
+
+
+def _axis(a: Point, b: Point) -> bool:
+    """Whether segment a-b runs along an axis (cm)."""
+    return abs(a[0] - b[0]) <= _EPS_CM or abs(a[1] - b[1]) <= _EPS_CM
+
+
+def _point_segment(p: Point, a: Point, b: Point) -> float:
+    """Distance from point p to segment a-b (cm)."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    n = dx * dx + dy * dy
+    t = 0.0 if n == 0 else min(1.0, max(0.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / n))
+    return math.hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy))
+
+
+def _cross(o: Point, a: Point, b: Point) -> float:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def _segment_distance(a: Point, b: Point, c: Point, d: Point) -> float:
+    """Exact shortest distance between segments ab and cd at any angle (cm): 0 where they
+    cross, else the nearest of an end point to the other segment."""
+    d1, d2 = _cross(c, d, a), _cross(c, d, b)
+    d3, d4 = _cross(a, b, c), _cross(a, b, d)
+    if ((d1 > 0 > d2) or (d1 < 0 < d2)) and ((d3 > 0 > d4) or (d3 < 0 < d4)):
+        return 0.0
+    return min(
+        _point_segment(a, c, d),
+        _point_segment(b, c, d),
+        _point_segment(c, a, b),
+        _point_segment(d, a, b),
+    )
+
+
+def _tape_distance(a: Point, b: Point, c: Point, d: Point) -> float:
+    """Distance between two straight tapes' centre lines: the axis-aligned boxes' per-axis
+    gaps when both run along an axis (v1, as it always was), else exact."""
+    if _axis(a, b) and _axis(c, d):
+        return _seg_distance(a, b, c, d)
+    return _segment_distance(a, b, c, d)
+
+
+def _segment_box(a: Point, b: Point, lo: Point, hi: Point) -> float:
+    """Distance from segment a-b to the box lo-hi (cm; 0 where they meet)."""
+    if _axis(a, b):
+        return _seg_distance(a, b, lo, hi)
+    inside = [lo[0] <= p[0] <= hi[0] and lo[1] <= p[1] <= hi[1] for p in (a, b)]
+    if any(inside):
+        return 0.0
+    corners = [lo, (hi[0], lo[1]), hi, (lo[0], hi[1])]
+    return min(_segment_distance(a, b, p, q) for p, q in zip(corners, corners[1:] + corners[:1]))
 
 
 def _options(data: dict[str, Any], where: str) -> dict[str, float]:
@@ -123,7 +198,11 @@ def _points(data: dict[str, Any], scale: float, where: str) -> dict[str, Point]:
     return points
 
 
-def _edges(data: dict[str, Any], points: dict[str, Point], where: str) -> list[tuple[str, str]]:
+def _edges(
+    data: dict[str, Any], points: dict[str, Point], where: str, angled: bool = False
+) -> list[tuple[str, str]]:
+    """The ``edges`` pairs, checked; ``angled`` (v2): a straight edge may run at any
+    angle, else along an axis."""
     raw_edges = data["edges"]
     if not isinstance(raw_edges, list) or not raw_edges:
         raise MazeFormatError(f"{where}: 'edges' must be a non-empty array of [a, b] pairs")
@@ -143,10 +222,11 @@ def _edges(data: dict[str, Any], points: dict[str, Point], where: str) -> list[t
             raise MazeFormatError(f"{where}: edge {a}-{b} is listed twice")
         seen_edges.add(pair)
         (xa, ya), (xb, yb) = points[a], points[b]
-        if abs(xa - xb) > _EPS_CM and abs(ya - yb) > _EPS_CM:
+        if not angled and abs(xa - xb) > _EPS_CM and abs(ya - yb) > _EPS_CM:
             raise MazeFormatError(
                 f"{where}: edge {a}-{b} is not axis-aligned "
-                f"({a}=({xa:g}, {ya:g}) cm, {b}=({xb:g}, {yb:g}) cm); v1 mazes have right angles"
+                f"({a}=({xa:g}, {ya:g}) cm, {b}=({xb:g}, {yb:g}) cm); v1 mazes have right "
+                "angles (version = 2 allows lines at any angle)"
             )
         edges.append((a, b))
     return edges
@@ -181,7 +261,7 @@ def _check_geometry(
         for k in point_grid.near_box(*_box(pa, pb, _EPS_CM)):
             if (
                 names[k] not in (a, b)
-                and _seg_distance(points[names[k]], points[names[k]], pa, pb) <= _EPS_CM
+                and _tape_distance(points[names[k]], points[names[k]], pa, pb) <= _EPS_CM
             ):
                 on_edge.append((i, k))
     if on_edge:
@@ -195,7 +275,7 @@ def _check_geometry(
         (a, b), (c, d) = edges[i], edges[j]
         if {a, b} & {c, d}:
             continue  # they meet at their shared point; direction rule below
-        dist = _seg_distance(ends[i][0], ends[i][1], ends[j][0], ends[j][1])
+        dist = _tape_distance(ends[i][0], ends[i][1], ends[j][0], ends[j][1])
         if dist < clearance_cm:
             bad.append((i, j, dist))
     if bad:
@@ -216,32 +296,74 @@ def _check_directions(
     curves: dict[tuple[str, str], tuple[int, int]] | None = None,
     straight_ok: bool = False,
     goal: str | None = None,
+    line_width_cm: float = 1.9,
 ) -> None:
-    """No two edges leave a point the same way; no point but a pass-through goal (its end
-    zone makes it visible) joins two edges in a straight line."""
+    """No two edges leave a point the same way, nor closer than :func:`min_way_angle_deg`
+    (the array would see one tape); no point but a pass-through goal (its end zone makes
+    it visible) joins two edges in a straight line, nor bends by less than that angle (a
+    robot cannot see the corner)."""
     curves = curves or {}
+    least = min_way_angle_deg(line_width_cm)
     for p, nbrs in adjacency.items():
-        x, y = points[p]
-        dirs: dict[int, str] = {}
+        ways: list[tuple[float, str]] = []  # (leaving angle, degrees counter-clockwise from east)
         for n in nbrs:
-            way = _tangent(p, n, points, curves)
-            if way in dirs:
-                raise MazeFormatError(
-                    f"{where}: edges {p}-{dirs[way]} and {p}-{n} leave point '{p}' "
-                    "in the same direction"
-                )
-            dirs[way] = n
-        straight = len(dirs) == 2 and (set(dirs) == {1, 3} or set(dirs) == {2, 4})
+            angle = _way_angle_deg(p, n, points, curves)
+            for other, m in ways:
+                apart = _angle_apart(angle, other)
+                if apart < 1e-6:
+                    raise MazeFormatError(
+                        f"{where}: edges {p}-{m} and {p}-{n} leave point '{p}' "
+                        "in the same direction"
+                    )
+                if apart < least and not (_square(angle) and _square(other)):
+                    raise MazeFormatError(
+                        f"{where}: edges {p}-{m} and {p}-{n} leave point '{p}' only "
+                        f"{apart:.1f} degrees apart; at least {least:.1f} (the array cannot "
+                        f"tell closer ways apart: {MIN_WAY_ANGLE_RULE})"
+                    )
+            ways.append((angle, n))
+        turn = 180.0 - _angle_apart(ways[0][0], ways[1][0]) if len(ways) == 2 else 180.0
+        straight = turn < 1e-6
         if straight and not straight_ok and p != goal:
             raise MazeFormatError(
                 f"{where}: point '{p}' joins two edges in a straight line; a robot cannot see it "
                 "(merge the edges, or add a branch)"
             )
-        if p == goal and not straight_ok and len(dirs) == 2 and not straight:
+        square = all(_square(a) for a, _ in ways)
+        if not straight and turn < least and not straight_ok and not square:
+            raise MazeFormatError(
+                f"{where}: point '{p}' bends its line by only {turn:.1f} degrees; at least "
+                f"{least:.1f} or the robot cannot see it ({MIN_WAY_ANGLE_RULE})"
+            )
+        if p == goal and not straight_ok and len(ways) == 2 and not straight:
             raise MazeFormatError(
                 f"{where}: goal point '{p}' has two edges at an angle; a goal is a dead end "
                 "or lies in the middle of a straight line (a pass-through end zone)"
             )
+
+
+def _square(angle_deg: float) -> bool:
+    """Whether a way runs along an axis: the ways of a v1 maze meet at right angles, read
+    by a whole half of the array going dark (whatever the tape's width), and are not held
+    to the angle rule."""
+    return abs(angle_deg / 90.0 - round(angle_deg / 90.0)) < 1e-9
+
+
+def _angle_apart(a_deg: float, b_deg: float) -> float:
+    """The angle between two directions (degrees, 0..180)."""
+    d = abs(a_deg - b_deg) % 360.0
+    return 360.0 - d if d > 180.0 else d
+
+
+def _way_angle_deg(
+    p: str, n: str, points: dict[str, Point], curves: dict[tuple[str, str], tuple[int, int]]
+) -> float:
+    """The direction an edge leaves ``p`` towards ``n`` (degrees counter-clockwise from
+    east, 0..360; a curve: its axis end tangent)."""
+    if (p, n) in curves or (n, p) in curves:
+        return (_tangent(p, n, points, curves) - 1) * 90.0
+    x, y = points[p]
+    return math.degrees(math.atan2(points[n][1] - y, points[n][0] - x)) % 360.0
 
 
 def _tangent(
@@ -365,7 +487,10 @@ def _check_curve_geometry(
                     near_shared(p, shared) or (near_shared(r, shared) and near_shared(t, shared))
                 ):
                     continue
-                dist = _seg_distance(p, q, r, t)
+                # (a curve's short pieces by their boxes, as always; an angled edge's long
+                # piece exactly: its box would reach far off its tape)
+                far = li < len(edges) and not _axis(r, t)
+                dist = _segment_distance(p, q, r, t) if far else _seg_distance(p, q, r, t)
                 if dist < clearance_cm:
                     bad.append((li, pi, ri, dist))
         if bad:
@@ -451,6 +576,12 @@ def _check_end_zone(
         if goal in (a, b):
             continue
         line = lines.get((a, b), [points[a], points[b]])
+        if (a, b) not in lines:  # a straight edge, at an angle or along an axis
+            if _segment_box(line[0], line[-1], lo, hi) < width:
+                raise MazeFormatError(
+                    f"{where}: edge {a}-{b} runs through or next to the end zone at goal '{goal}'"
+                )
+            continue
         if _seg_distance(line[0], line[-1], lo, hi) >= width:
             continue  # its whole box is clear of the zone
         if any(_seg_distance(p, q, lo, hi) < width for p, q in zip(line, line[1:])):
@@ -531,7 +662,7 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
     if "curves" in data and version != 2:
         raise MazeFormatError(f"{where}: 'curves' needs version = 2 (a v1 maze is straight)")
     points = _points(data, opts["scale"], where)
-    edges = _edges(data, points, where) if version == 1 or data["edges"] != [] else []
+    edges = _edges(data, points, where, version == 2) if version == 1 or data["edges"] != [] else []
     curves = _curves(data, points, edges, where) if version == 2 else {}
     _check_geometry(where, points, edges, 2.0 * opts["line_width"])
     if curves:
@@ -546,7 +677,9 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
     from linefollow_sim.track.formats.extras import box_roles
 
     roles = box_roles(data, where)  # its shape checked first: it sets the floor's kind
-    _check_directions(where, points, adjacency, curves, "start" in roles, data["goal"])
+    _check_directions(
+        where, points, adjacency, curves, "start" in roles, data["goal"], opts["line_width"]
+    )
     _check_start_goal(where, data, points, adjacency)
     if "stop" not in roles:
         # (a stop box takes the end zone's place: no square is drawn at the goal)
