@@ -1,0 +1,173 @@
+"""Reading a junction's ways at any angle from the array (Y junctions, 45-degree branches).
+
+Beyond the paper, whose junctions are right angles. While the array crosses a junction
+the robot holds the line's direction by its encoders (``mission/crossing.py``): the array
+moves straight along the line it arrived on, its sensors at fixed places across it. A way
+leaving the junction centre J at angle phi (0 straight on, positive to the left) is a
+straight tape whose centre line crosses the row of sensor i (``lateral`` y_i to the left)
+at ``along`` s_J + y_i cot(phi). A sensor off the line it arrived on reads that tape dark
+for a stretch of travel, and the middle of that stretch lies on the way's centre line,
+whatever the tape's width or the way's angle (the tape is a band of constant width). So:
+
+1. each sensor's dark stretches (their middles) over the crossing, for the sensors
+   farther than ``inner_m`` to either side of the middle (nearer, the line arrived on
+   covers them);
+2. per side, a way is a chain of such middles on neighbouring sensors (each the nearest
+   in along to the previous one's, within ``chain_m``);
+3. a chain of two or more is fitted by least squares, along = a + b lateral: the way's
+   angle is atan2(1, b) to the left (atan2(-1, -b) to the right), J's along position a;
+4. the way straight on is the middle sensors' tape still under the array at the end of
+   the reading, as the right-angle crossing reads it.
+
+With all ways at right angles this gives 90 degrees to each side and the right-angle
+crossing's centre. Plain Python and math (MicroPython); not yet read by the mission
+(docs/mapping.md says what is left).
+"""
+
+import math
+
+
+class WayReading:
+    """The dark stretches of each sensor over one crossing, and the ways they show."""
+
+    def __init__(
+        self, lateral_m: tuple[float, ...], line_width_m: float, chain_m: float = 0.03
+    ) -> None:
+        self.lateral_m = lateral_m  # each sensor's place left of the board's centre line
+        self.inner_m = 0.5 * line_width_m + 0.25 * line_width_m  # the line arrived on, and play
+        self.chain_m = chain_m  # neighbouring middles of one way differ by at most this (m)
+        # where each sensor's dark stretch began (m; None: not dark), and the middles of
+        # its closed stretches
+        self.started: list[float | None] = [None] * len(lateral_m)
+        self.middles: list[list[float]] = [[] for _ in lateral_m]
+        self.last_mask = 0
+        self.centre_m = 0.0  # J's along position, once :meth:`ways` has fitted it
+
+    def add(self, along_m: float, mask: int) -> None:
+        """One tick: the array ``along_m`` along the line held, sensor i dark in bit i."""
+        for i in range(len(self.lateral_m)):
+            dark = mask >> i & 1
+            began = self.started[i]
+            if dark and began is None:
+                self.started[i] = along_m
+            elif not dark and began is not None:
+                self.middles[i].append(0.5 * (began + along_m))
+                self.started[i] = None
+        self.last_mask = mask
+
+    def ways(self, centre_m: float, side_m: float = 0.0) -> list[float]:
+        """The ways out (rad, 0 straight on, left positive), from the right round to the
+        left; ``centre_m``: J's along position if no side way shows it (else refitted from
+        them: :attr:`centre_m`); ``side_m``: the board's centre line that far left of the
+        line arrived on (the crossing's side offset), which moves every sensor's lateral."""
+        fits: list[tuple[bool, float, float, int]] = []
+        for left in (False, True):
+            for chain in self._chains(left, side_m):
+                fit = _line(chain)
+                if fit is not None:
+                    fits.append((left, fit[0], fit[1], len(chain)))
+        out: list[float] = []
+        num = den = 0.0
+        for left, a, b, n in fits:
+            out.append(math.atan2(1.0, b) if left else math.atan2(-1.0, -b))
+            num += n * a
+            den += n
+        self.centre_m = num / den if den > 0 else centre_m
+        if self._straight():
+            out.append(0.0)
+        out.sort()
+        return out
+
+    def _straight(self) -> bool:
+        """Tape under the middle sensors as the reading ends: a way straight on."""
+        for i in range(len(self.lateral_m)):
+            if abs(self.lateral_m[i]) < self.inner_m and self.last_mask >> i & 1:
+                return True
+        return False
+
+    def _chains(self, left: bool, side_m: float) -> list[list[tuple[float, float]]]:
+        """Per side, the middles linked outwards sensor by sensor: (lateral, along) lists
+        (lateral from the line arrived on)."""
+        lat = [y + side_m for y in self.lateral_m]
+        order: list[tuple[float, int]] = []
+        for i in range(len(lat)):
+            if lat[i] > self.inner_m if left else lat[i] < -self.inner_m:
+                order.append((abs(lat[i]), i))
+        order.sort()
+        chains: list[list[tuple[float, float]]] = []
+        for _, i in order:
+            y = lat[i]
+            taken: list[int] = []  # chains this sensor extended already
+            for x in self.middles[i]:
+                best = -1
+                best_d = self.chain_m
+                for k in range(len(chains)):
+                    last = chains[k][-1]
+                    d = abs(last[1] - x)
+                    if k not in taken and last[0] != y and d <= best_d:
+                        best, best_d = k, d
+                if best < 0:
+                    best = len(chains)
+                    chains.append([])
+                chains[best].append((y, x))
+                taken.append(best)
+        return chains
+
+
+def _line(points: list[tuple[float, float]]) -> tuple[float, float] | None:
+    """(a, b) of along = a + b lateral through (lateral, along) points, least squares
+    (None: fewer than two sensors)."""
+    n = len(points)
+    if n < 2:
+        return None
+    my = mx = 0.0
+    for y, x in points:
+        my += y
+        mx += x
+    my /= n
+    mx /= n
+    syy = sxy = 0.0
+    for y, x in points:
+        syy += (y - my) * (y - my)
+        sxy += (y - my) * (x - mx)
+    if syy <= 0.0:
+        return None
+    b = sxy / syy
+    return mx - b * my, b
+
+
+# Section III's Direction for ways at any angle: east 1, north 2, west 3, south 4 as the
+# paper numbers them, and every angle between by its share of a quarter turn (north-east
+# 1.5): "Values can be different, but increment must be in a cyclic order" (mod 4).
+QUARTER = math.pi / 2
+
+
+def direction_value(angle_rad: float) -> float:
+    """The Direction (1 <= d < 5, cyclic mod 4) of a heading (rad, 0 east, counter-
+    clockwise); the axes give exactly 1, 2, 3, 4."""
+    q = math.fmod(angle_rad / QUARTER, 4.0)
+    if q < 0.0:
+        q += 4.0
+    v = q + 1.0
+    return 1.0 if v >= 5.0 else v
+
+
+def value_angle(direction: float) -> float:
+    """The heading (rad, counter-clockwise from east) of a Direction value."""
+    return (direction - 1.0) * QUARTER
+
+
+def turn_between(direction: float, new_direction: float) -> float:
+    """The turn (rad, left positive, in (-pi, pi]) from one Direction to another."""
+    d = math.fmod(new_direction - direction, 4.0)
+    if d > 2.0:
+        d -= 4.0
+    elif d <= -2.0:
+        d += 4.0
+    return d * QUARTER
+
+
+def same_direction(a: float, b: float, tolerance_rad: float) -> bool:
+    """Whether two Direction values are one way (within ``tolerance_rad``, mod a turn):
+    the map's match of a way seen again, at any angle."""
+    return abs(turn_between(a, b)) <= tolerance_rad
