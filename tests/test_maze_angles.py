@@ -16,6 +16,7 @@ from linefollow_sim.track.formats import maze_from_mapping
 from linefollow_sim.track.formats.maze import ARRAY_HALF_SPAN_CM, min_way_angle_deg
 from linefollow_sim.track.generate import generate, generate_mapping
 from linefollow_sim.track.raster import rasterise
+from tests.conftest import MAZES as MAZES_DIR
 
 # S north to a Y junction A (ways out at 45 and 135 degrees), B a 45-degree corner, D a
 # T with a 45-degree branch to the goal G.
@@ -247,3 +248,16 @@ def test_grading_a_map_with_angled_edges(write_maze):
     wrong = grade_map(maze, *_y_mapping((-5, 115)))
     assert not wrong["map_correct"]
     assert any("farther than 6 cm" in p for p in wrong["problems"])
+
+
+def test_check_says_how_many_points_are_angled_and_how_close_their_ways(write_maze, capsys):
+    from linefollow_sim.track.summary import summarise
+
+    path = write_maze(Y_MAZE.format(version=2))
+    summary = summarise(load_maze(path))
+    assert summary["angled_points"] == 5  # S and E are square: S-A and D-E run north
+    assert summary["least_way_angle_deg"] == pytest.approx(45.0)  # at D: north and north-east
+    assert main(["check", str(path)]) == 0
+    assert "5 points with ways at other angles than 90 degrees" in capsys.readouterr().out
+    square = summarise(load_maze(MAZES_DIR / "paper_fig2.toml"))
+    assert "angled_points" not in square  # a right-angle maze's summary is as it was

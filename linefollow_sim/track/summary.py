@@ -46,7 +46,7 @@ def _graph_summary(maze: Maze) -> dict[str, Any]:
     shortest, sa, sb = min(lengths)
     loops = loop_count(maze)
     x0, y0, x1, y1 = maze.bounds_m()
-    return {
+    out: dict[str, Any] = {
         "name": maze.name,
         "file": maze.source,
         "points": len(maze.points),
@@ -64,6 +64,21 @@ def _graph_summary(maze: Maze) -> dict[str, Any]:
         "end_zone_cm": round(maze.end_zone_size_m * 100, 1),
         "line_width_cm": round(maze.line_width_m * 100, 2),
     }
+    if maze.angled:
+        out["angled_points"] = sum(not maze.is_square(p) for p in maze.points)
+        out["least_way_angle_deg"] = round(least_way_angle_deg(maze), 1)
+    return out
+
+
+def least_way_angle_deg(maze: Maze) -> float:
+    """The closest two ways at any point of the maze (degrees; 360 with none)."""
+    least = 360.0
+    for p in maze.points:
+        ways = [a for a, _ in maze.ways_at(p)]  # by angle: neighbours in cyclic order
+        for k in range(len(ways) if len(ways) > 1 else 0):
+            gap = math.degrees((ways[(k + 1) % len(ways)] - ways[k]) % (2 * math.pi))
+            least = min(least, gap, 360.0 - gap)
+    return least
 
 
 def _image_summary(maze: Maze) -> dict[str, Any]:
@@ -131,4 +146,10 @@ def _format(s: dict[str, Any]) -> str:
         f"  smallest edge {e['cm']:g} cm ({e['from']}-{e['to']}); line {s['line_width_cm']:g} cm",
         f"  loops: {s['loops']}; {solvers}",
     ]
+    if "angled_points" in s:
+        lines.append(
+            f"  angles: {s['angled_points']} points with ways at other angles than 90 degrees, "
+            f"the closest two ways {s['least_way_angle_deg']:g} degrees apart (the built-in "
+            "firmware reads right angles only: docs/mapping.md)"
+        )
     return "\n".join(lines)
