@@ -13,7 +13,11 @@ from linefollow_sim.evaluation.grading import true_ways, true_ways_angled
 from linefollow_sim.evaluation.map_grading import grade_map
 from linefollow_sim.track import load_maze
 from linefollow_sim.track.formats import maze_from_mapping
-from linefollow_sim.track.formats.maze import ARRAY_HALF_SPAN_CM, min_way_angle_deg
+from linefollow_sim.track.formats.maze import (
+    ARRAY_HALF_SPAN_CM,
+    _segment_distance,
+    min_way_angle_deg,
+)
 from linefollow_sim.track.generate import generate, generate_mapping
 from linefollow_sim.track.raster import rasterise
 from tests.conftest import MAZES as MAZES_DIR
@@ -261,3 +265,52 @@ def test_check_says_how_many_points_are_angled_and_how_close_their_ways(write_ma
     assert "5 points with ways at other angles than 90 degrees" in capsys.readouterr().out
     square = summarise(load_maze(MAZES_DIR / "paper_fig2.toml"))
     assert "angled_points" not in square  # a right-angle maze's summary is as it was
+
+
+def test_random_angled_tables_load_or_give_a_format_error_never_a_traceback():
+    """Points scattered at random, joined at random: every table either validates (and
+    then rasterises) or is refused with a MazeFormatError."""
+    import random
+
+    rng = random.Random(21)
+    loaded = 0
+    for k in range(300):
+        n = rng.randint(3, 7)
+        pts = {f"P{i}": [rng.uniform(-60, 60), rng.uniform(-60, 60)] for i in range(n)}
+        names = sorted(pts)
+        edges = [[names[i], names[i + 1]] for i in range(n - 1)]  # a chain: start to goal
+        if rng.random() < 0.5:
+            a, b = rng.sample(names[1:-1] or names, 2) if n > 3 else (names[0], names[2])
+            if [a, b] not in edges and [b, a] not in edges:
+                edges.append([a, b])
+        data = {
+            "version": 2,
+            "name": f"r{k}",
+            "start": names[0],
+            "goal": names[-1],
+            "edges": edges,
+            "points": pts,
+        }
+        try:
+            maze = maze_from_mapping(data, f"r{k}.toml")
+        except MazeFormatError as exc:
+            assert f"r{k}.toml" in str(exc)
+            continue
+        loaded += 1
+        least = math.radians(min_way_angle_deg(1.9))
+        for p in maze.points:  # what validation promises: ways apart, tapes clear
+            ways = [a for a, _ in maze.ways_at(p)]
+            for i, a in enumerate(ways):
+                for b in ways[i + 1 :]:
+                    apart = min(b - a, 2 * math.pi - (b - a))
+                    square = all(
+                        abs(w / (math.pi / 2) - round(w / (math.pi / 2))) < 1e-9 for w in (a, b)
+                    )
+                    assert square or apart >= least - 1e-9
+        for i, (a, b) in enumerate(maze.edges):
+            for c, d in maze.edges[i + 1 :]:
+                if not {a, b} & {c, d}:
+                    ends = [[v * 100 for v in maze.points[q]] for q in (a, b, c, d)]
+                    assert _segment_distance(*map(tuple, ends)) >= 2 * 1.9 - 1e-6
+        rasterise(maze)
+    assert loaded > 0  # some random layouts are valid mazes
