@@ -314,3 +314,18 @@ def test_random_angled_tables_load_or_give_a_format_error_never_a_traceback():
                     assert _segment_distance(*map(tuple, ends)) >= 2 * 1.9 - 1e-6
         rasterise(maze)
     assert loaded > 0  # some random layouts are valid mazes
+
+
+def test_the_start_pose_runs_along_an_angled_start_edge_beside_curves():
+    data = {
+        "version": 2,
+        "name": "c",
+        "start": "S",
+        "goal": "G",
+        "edges": [["S", "A"], ["A", "B"], ["B", "G"]],
+        "curves": [["A", "C", "north", "east"]],
+        "points": {"S": [-20, 10], "A": [0, 30], "B": [30, 30], "C": [20, 70], "G": [30, 0]},
+    }
+    maze = maze_from_mapping(data, "c.toml")
+    assert maze.curves and not maze.is_square("S")
+    assert maze.start_pose()[2] == pytest.approx(math.radians(45))

@@ -201,7 +201,7 @@ class Maze:
         x, y = self.points[self.start]
         if self.start_heading_rad is not None:
             return x, y, self.start_heading_rad
-        if self.curves:  # a curve leaving the start: along its first tangent
+        if self.curves and self.is_square(self.start):  # a curve: along its first tangent
             (way,) = self.directions_at(self.start)
             ux, uy = DIRECTION_VECTORS[way]
             return x, y, math.atan2(uy, ux)
