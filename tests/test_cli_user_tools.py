@@ -74,7 +74,7 @@ def test_params_prints_toml_that_loads_back_with_units_and_sources(tmp_path, cap
     assert main(["params", "--only", "controller"]) == 0
     (tmp_path / "c.toml").write_text(capsys.readouterr().out)
     assert load_params(MissionParams, tmp_path / "c.toml").as_dict() == MissionParams().as_dict()
-    robot = ROOT / "firmware" / "pololu_3pi_2040" / "robot.toml"
+    robot = ROOT / "robots" / "pololu-3pi-2040.toml"
     assert main(["params", "--only", "robot", "--robot", str(robot)]) == 0
     text = capsys.readouterr().out
     assert "count = 5" in text and "default 8" in text  # a changed value names its default
@@ -176,7 +176,7 @@ def test_help_shows_defaults_everywhere(capsys):
 
 
 def test_batch_sweeps_robots_keeps_pictures_and_charts_per_value(tmp_path, capsys):
-    robot_3pi = ROOT / "firmware" / "pololu_3pi_2040" / "robot.toml"
+    robot_3pi = ROOT / "robots" / "pololu-3pi-2040.toml"
     default = tmp_path / "default.toml"
     assert main(["params", "--only", "robot"]) == 0
     default.write_text(capsys.readouterr().out)

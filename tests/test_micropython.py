@@ -25,7 +25,7 @@ from tests.conftest import MAZES, ROOT, load_script
 
 pytestmark = pytest.mark.skipif(shutil.which("node") is None, reason="node is not installed")
 
-ROBOT_3PI = ROOT / "firmware" / "pololu_3pi_2040" / "robot.toml"
+ROBOT_3PI = ROOT / "robots" / "pololu-3pi-2040.toml"
 HEAP_BUDGET = 190 * 1024  # the RP2040's MicroPython heap, about
 
 

@@ -245,8 +245,3 @@ def test_the_3pi_2040_board_maps_corners_with_every_follower(follower):
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"] and report["truth"]["path_optimal"]
     assert report["truth"]["max_point_error_cm"] < 5.0
-
-
-def test_the_firmware_s_robot_file_is_the_bundled_3pi_2040_robot():
-    firmware = ROBOTS.parent / "firmware" / "pololu_3pi_2040" / "robot.toml"
-    assert load_robot_params(firmware) == load_robot_params(ROBOTS / "pololu-3pi-2040.toml")

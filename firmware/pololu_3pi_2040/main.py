@@ -43,7 +43,7 @@ The adapter maps Pololu's library onto the run contract at a fixed 2 ms period:
 - duties -1..1 become ``Motors.set_speeds`` in -6000..6000 (rounded here, so that the
   library's own rounding and clipping never act).
 
-``GEOMETRY`` holds the nominal figures of ``robot.toml`` beside this file (a test keeps
+``GEOMETRY`` holds the nominal figures of ``robots/pololu-3pi-2040.toml`` (a test keeps
 the two equal). See docs/hardware.md for installing it.
 """
 
@@ -67,8 +67,8 @@ GEOMETRY = RobotGeometry(
     sensor_pitch_m=0.012,
     sensor_offset_m=0.04,
     adc_max=IR_MAX,
-    # The board's layout (robot.toml's [ir]): the outer pair 26 mm ahead of the axle,
-    # the middle three 40 mm; sensor 0 (DN1) leftmost.
+    # The board's layout (robots/pololu-3pi-2040.toml's [ir]): the outer pair 26 mm ahead
+    # of the axle, the middle three 40 mm; sensor 0 (DN1) leftmost.
     sensor_x_m=(0.026, 0.040, 0.040, 0.040, 0.026),
     sensor_y_m=(0.035, 0.012, 0.0, -0.012, -0.035),
     sensor_kind="rc",

@@ -109,7 +109,7 @@ def test_mazes_at_the_shortest_edge_map_correctly_and_straight_segments_are_unbi
 
 
 # The 3pi+ file: its five RC sensors on the board's staggered layout. Measured over seeds
-# 0-2 (`python scripts/bundled_mazes.py --robot firmware/pololu_3pi_2040/robot.toml`):
+# 0-2 (`python scripts/bundled_mazes.py --robot robots/pololu-3pi-2040.toml`):
 # 95 of 99 runs pass; the 12 cm grid fails one seed with each follower (seed 1 with
 # bang-bang, left out here) and tree_deep one of three with bang-bang (seed 0).
 THREEPI_CASES = [
@@ -125,7 +125,7 @@ def test_the_3pi_2040_robot_file_maps_every_bundled_maze(maze_name, follower):
     from linefollow_sim.robot.params import load_robot_params
     from tests.conftest import ROOT
 
-    robot = load_robot_params(ROOT / "firmware" / "pololu_3pi_2040" / "robot.toml")
+    robot = load_robot_params(ROOT / "robots" / "pololu-3pi-2040.toml")
     maze = load_maze(MAZES / f"{maze_name}.toml")
     report = report_builtin(maze, 1, robot=robot, follower=follower)
     assert report["status"] == "ok", report["reason"]
