@@ -140,7 +140,7 @@ def test_check_does_not_offer_the_maze_algorithms_on_a_contest_floor(capsys):
     assert main(["check", str(MAZES / "contest" / "contest_19mm.toml")]) == 0
     out = capsys.readouterr().out
     assert "all apply" not in out and "end zone" not in out
-    assert "goal T (the stop box)" in out and "for --algorithm follow, not the maze" in out
+    assert "goal T (the stop box)" in out and "for --algorithm follow (run's default here)" in out
 
 
 @pytest.mark.parametrize("algorithm", ["mapping", "preference", "left-hand"])

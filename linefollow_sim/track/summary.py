@@ -113,7 +113,7 @@ def _box_line(b: dict[str, Any]) -> str:
 
 def _format(s: dict[str, Any]) -> str:
     if s.get("graph") is False:
-        race = f"; a race of {s['laps']} laps" if s["laps"] else ""
+        race = f"; a race of {s['laps']} laps (run races it)" if s["laps"] else ""
         return "\n".join(
             [
                 f"{s['file']}: ok, image track {s['name']!r} ({s['image']})",
@@ -134,7 +134,9 @@ def _format(s: dict[str, Any]) -> str:
         else "outside Section II's class (it has loops): use --algorithm mapping"
     )
     if "start" in roles:  # the maze algorithms read a box edge as a junction
-        solvers = "a contest floor: for --algorithm follow, not the maze algorithms"
+        solvers = (
+            "a contest floor: for --algorithm follow (run's default here), not the maze algorithms"
+        )
     lines = [
         f"{s['file']}: ok, maze {s['name']!r}",
         f"  {s['points']} points, {s['edges']} edges, {s['tape_cm']:g} cm of tape, "
