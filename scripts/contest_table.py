@@ -1,7 +1,7 @@
 """The follow mode on the contest floors, over seeds: one row per floor.
 
     python scripts/contest_table.py [--seeds 16] [--stubs] [--follower pid,bangbang,paper]
-        [--robot robots/ROBOT.toml] [--harsh]
+        [--robot robots/ROBOT.toml] [--harsh] [--workers 2]
 
 For each floor of mazes/contest/: how many runs ended ok (the chassis inside the stop box,
 stopped), the mean and worst course time, the most off-line time of any run, and the
@@ -18,6 +18,7 @@ import argparse
 import dataclasses
 import math
 import tomllib
+from concurrent.futures import Executor, ProcessPoolExecutor
 from pathlib import Path
 
 from linefollow_sim.controller.mission import MissionParams
@@ -80,7 +81,17 @@ def robot_for(path: str | None, harsh: bool) -> RobotParams:
     return robot
 
 
-def floors(seeds: int, follower: str, robot: RobotParams) -> int:
+def _one(job: tuple[Path, str, RobotParams, int]) -> tuple[str, str, float, float, float]:
+    """(status, reason, sim time s, off-line s, longest gap cm) of one follow-mode run."""
+    path, follower, robot, seed = job
+    firmware = FirmwareSpec("builtin", MissionParams(algorithm="follow", follower=follower))
+    r = simulate(RunSpec(load_maze(path), robot=robot, firmware=firmware, seed=seed))
+    off = r.off_line["time_s"] if r.off_line else 0.0
+    gap = r.firmware.get("follow", {}).get("longest_gap_cm", 0.0)
+    return r.status, r.reason, r.sim_time_s, off, gap
+
+
+def floors(seeds: int, follower: str, robot: RobotParams, pool: Executor | None = None) -> int:
     """The floors' table for one follower; returns the runs ok."""
     print(f"follower {follower}:")
     print("| floor | ok | time, mean (worst) s | most off-line s | longest gap bridged cm |")
@@ -88,17 +99,16 @@ def floors(seeds: int, follower: str, robot: RobotParams) -> int:
     total = 0
     paths = sorted(FLOORS.glob("*.toml"))
     for path in paths:
-        maze = load_maze(path)
-        firmware = FirmwareSpec("builtin", MissionParams(algorithm="follow", follower=follower))
+        jobs = [(path, follower, robot, seed) for seed in range(seeds)]
+        done = list(pool.map(_one, jobs)) if pool is not None else [_one(j) for j in jobs]
         ok, times, off, gaps = 0, [], 0.0, 0.0
-        for seed in range(seeds):
-            r = simulate(RunSpec(maze, robot=robot, firmware=firmware, seed=seed))
-            ok += r.status == "ok"
-            if r.status != "ok":
-                print(f"  seed {seed}: {r.status} ({r.reason})")
-            times.append(r.sim_time_s)
-            off = max(off, r.off_line["time_s"] if r.off_line else 0.0)
-            gaps = max(gaps, r.firmware.get("follow", {}).get("longest_gap_cm", 0.0))
+        for seed, (status, reason, sim_s, off_s, gap) in enumerate(done):
+            ok += status == "ok"
+            if status != "ok":
+                print(f"  seed {seed}: {status} ({reason})")
+            times.append(sim_s)
+            off = max(off, off_s)
+            gaps = max(gaps, gap)
         total += ok
         mean = sum(times) / len(times)
         print(
@@ -116,13 +126,21 @@ def main() -> None:
     ap.add_argument("--follower", default="pid", help="follower(s), a comma list")
     ap.add_argument("--robot", help="a robot file (default: the default robot)")
     ap.add_argument("--harsh", action="store_true", help="8 %% mismatch, IR noise 30")
+    ap.add_argument("--workers", type=int, default=1, help="processes (default: 1)")
     args = ap.parse_args()
+    if not 1 <= args.workers <= 64:
+        raise SystemExit("--workers: 1 to 64")
     if args.stubs:
         stubs()
         return
     robot = robot_for(args.robot, args.harsh)
-    for follower in args.follower.split(","):
-        floors(args.seeds, follower, robot)
+    pool = ProcessPoolExecutor(args.workers) if args.workers > 1 else None
+    try:
+        for follower in args.follower.split(","):
+            floors(args.seeds, follower, robot, pool)
+    finally:
+        if pool is not None:
+            pool.shutdown()
 
 
 if __name__ == "__main__":

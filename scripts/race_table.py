@@ -2,6 +2,7 @@
 
     python scripts/race_table.py                 # seed 0, the five circuits
     python scripts/race_table.py --seeds 4       # the worst of seeds 0-3 in each cell
+    python scripts/race_table.py --seeds 8 --workers 2   # the same runs in 2 processes
 
 Runs ``--algorithm race`` on the bundled circuit and those of ``mazes/circuits/`` (the
 robot and settings at their defaults, three laps as each track file says): once with
@@ -16,6 +17,7 @@ if any seed is lost.
 from __future__ import annotations
 
 import argparse
+from concurrent.futures import Executor, ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -52,13 +54,20 @@ def best_lap(runs: list[dict[str, Any]]) -> float | None:
     return None if any(t is None for t in laps) else max(laps)  # type: ignore[type-var]
 
 
-def row(track: Path, seeds: int) -> str:
+def _race(job: tuple[Path, int, dict[str, Any]]) -> dict[str, Any]:
+    track, seed, params = job
+    return race(track, seed, **params)
+
+
+def row(track: Path, seeds: int, pool: Executor | None = None) -> str:
+    modes: list[dict[str, Any]] = [dict(race_mode="fixed", race_duty=d) for d in DUTIES] + [{}]
+    jobs = [(track, s, p) for p in modes for s in range(seeds)]
+    done = list(pool.map(_race, jobs)) if pool is not None else [_race(j) for j in jobs]
     cells = []
-    for duty in DUTIES:
-        runs = [race(track, s, race_mode="fixed", race_duty=duty) for s in range(seeds)]
-        lap = best_lap(runs)
+    for k in range(len(DUTIES)):
+        lap = best_lap(done[k * seeds : (k + 1) * seeds])
         cells.append("lost" if lap is None else f"{lap:.2f}")
-    runs = [race(track, s) for s in range(seeds)]
+    runs = done[len(DUTIES) * seeds :]
     lap = best_lap(runs)
     limit = runs[0]["limit"]["limit_lap_s"] if runs[0]["limit"] else None
     ratio = "" if lap is None or limit is None else f"{lap / limit:.3f}"
@@ -74,16 +83,24 @@ def row(track: Path, seeds: int) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=1, help="seeds 0..N-1 (default: 1)")
+    ap.add_argument("--workers", type=int, default=1, help="processes (default: 1)")
     ap.add_argument("tracks", nargs="*", type=Path, help="track files (default: the five)")
     args = ap.parse_args()
     if not 1 <= args.seeds <= 100:
         raise SystemExit("--seeds: 1 to 100")
+    if not 1 <= args.workers <= 64:
+        raise SystemExit("--workers: 1 to 64")
     tracks = [t.resolve() for t in args.tracks] or [ROOT / "mazes" / c for c in CIRCUITS]
     head = " | ".join(f"duty {d:g}" for d in DUTIES)
     print(f"| circuit | {head} | profile | limit | profile / limit |")
     print("|---|" + "---:|" * (len(DUTIES) + 3))
-    for track in tracks:
-        print(row(track, args.seeds), flush=True)
+    pool = ProcessPoolExecutor(args.workers) if args.workers > 1 else None
+    try:
+        for track in tracks:
+            print(row(track, args.seeds, pool), flush=True)
+    finally:
+        if pool is not None:
+            pool.shutdown()
 
 
 if __name__ == "__main__":
