@@ -23,16 +23,26 @@ from importlib.machinery import ModuleSpec
 from pathlib import Path
 from types import ModuleType
 
-#: Built with mypyc at install (setup.py reads this list): the per-tick work outside the
-#: mission's phases (the line sensor, odometry, the slew limit and wheel speeds, the
-#: followers). Not the followers' parameters (follow_params.py): mypyc makes a class
-#: attribute (a Params' ``FIELDS``) an instance slot, unreadable through the class, unless
-#: declared ClassVar (typing: not on MicroPython).
+#: Built with mypyc at install (setup.py reads this list): the per-tick work (the line
+#: sensor and its calibration, odometry, the slew limit and wheel speeds, the followers,
+#: the ring buffers and what fills them, the segment recorder, the mission's own step and
+#: its follow phase). Not the followers' parameters (follow_params.py): mypyc makes a
+#: class attribute (a Params' ``FIELDS``) an instance slot, unreadable through the class,
+#: unless declared ClassVar (typing: not on MicroPython). Not ``mission/phase.py``: the
+#: race's and the contest's phases, plain Python, derive from its Phase (an interpreted
+#: class cannot derive from a compiled one). A compiled module's variable holds one type
+#: (mypyc checks it as it runs): a name reused for another type is renamed, not retyped.
 COMPILED_MODULES = (
     "linefollow_sim.controller.line_sensor",
     "linefollow_sim.controller.odometry",
     "linefollow_sim.controller.mission.motion",
     "linefollow_sim.controller.follow",
+    "linefollow_sim.controller.calibration",
+    "linefollow_sim.controller.window",
+    "linefollow_sim.controller.tape_end",
+    "linefollow_sim.controller.segments",
+    "linefollow_sim.controller.mission.mission",
+    "linefollow_sim.controller.mission.following",
 )
 PURE_ENV = "LFS_PURE_CONTROLLER"
 _ROOT = Path(__file__).resolve().parent.parent

@@ -8,6 +8,7 @@ import json
 import os
 import subprocess
 import sys
+import types
 from pathlib import Path
 
 import pytest
@@ -59,7 +60,13 @@ def test_this_install_runs_the_compiled_build() -> None:
 
 @pytest.mark.parametrize(
     ("maze", "follower", "algorithm"),
-    [("paper_fig2.toml", "pid", "mapping"), ("tree_deep.toml", "bangbang", "preference")],
+    [
+        ("paper_fig2.toml", "pid", "mapping"),
+        ("tree_deep.toml", "bangbang", "preference"),
+        # The race's and the follow mode's phases (plain Python) on the compiled mission.
+        ("circuit.toml", "pid", "race"),
+        ("contest/contest_19mm.toml", "pid", "follow"),
+    ],
 )
 def test_the_compiled_and_the_source_controller_report_the_same(
     maze: str, follower: str, algorithm: str
@@ -91,9 +98,10 @@ def test_a_source_newer_than_its_build_runs_instead(tmp_path: Path, monkeypatch)
     assert controller_build._SourceFirst().find_spec(name, None) is None
 
 
-# Class attributes the controller reads through its instances only (self.SKIP_M): in the
-# build an instance default, unreadable through the class. Any other must read the same.
-INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M")}
+# Class attributes the controller reads through its instances only (self.SKIP_M, a
+# phase's name): in the build an instance default, unreadable through the class. Any
+# other must read the same.
+INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M"), ("FollowPhase", "name")}
 
 
 def test_the_builds_classes_read_as_the_sources_do() -> None:
@@ -116,12 +124,16 @@ def test_the_builds_classes_read_as_the_sources_do() -> None:
             for attr, value in vars(cls).items():
                 if attr.startswith("__") or callable(value) or isinstance(value, property):
                     continue
+                if isinstance(value, (types.MemberDescriptorType, classmethod, staticmethod)):
+                    continue  # a __slots__ entry, a method
                 if (cls_name, attr) in INSTANCE_DEFAULTS:
                     continue
                 assert getattr(getattr(built, cls_name), attr) == value, (name, cls_name, attr)
+    from linefollow_sim.controller.mission.following import FollowPhase
     from linefollow_sim.controller.mission.motion import LineAxis
 
     assert LineAxis(0.1, 0.04).SKIP_M == 0.01
+    assert FollowPhase().name == "follow"
 
 
 def _source(name: str) -> Path:

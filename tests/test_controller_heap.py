@@ -8,8 +8,11 @@ sure it never iterates a ring buffer's rows (which builds a tuple per row).
 
 from __future__ import annotations
 
+import importlib
 import math
 import random
+import sys
+from types import SimpleNamespace
 
 import pytest
 
@@ -17,6 +20,7 @@ from linefollow_sim.controller.line_sensor import dark_runs, edge_run_middle, on
 from linefollow_sim.controller.mission.motion import LineAxis
 from linefollow_sim.controller.tape_end import FADING, LEVEL_FROM_M, LEVEL_TO_M, TapeEndLocator
 from linefollow_sim.controller.window import RecentRows
+from linefollow_sim.controller_build import PURE_ENV
 
 
 def _mean_by_list(axis: LineAxis, s_m: float, fallback_rad: float) -> float:
@@ -126,11 +130,11 @@ def test_rows_read_in_place_are_the_rows_iterated_across_the_ring_s_wrap():
     assert rows.offset(0) == rows.offset(len(rows))  # a ring: after the newest, the oldest
 
 
-def _axis_queries(answer) -> list:
+def _axis_queries(answer, axis_class=LineAxis) -> list:
     """Feed a LineAxis 1500 ticks (wrapping its 400-row ring, with stops and creeping) and
     ask ``answer(axis, s)`` every 23rd tick at points before, at and after it."""
     rng = random.Random(7)
-    axis = LineAxis(window_m=0.1, sensor_offset_m=0.04, samples=400)
+    axis = axis_class(window_m=0.1, sensor_offset_m=0.04, samples=400)
     out = []
     s = 0.0
     for k in range(1500):
@@ -144,10 +148,39 @@ def _axis_queries(answer) -> list:
     return out
 
 
+_RING_USERS = (
+    "linefollow_sim.controller.window",
+    "linefollow_sim.controller.mission.motion",
+    "linefollow_sim.controller.tape_end",
+)
+
+
+def _plain_source(monkeypatch) -> SimpleNamespace:
+    """The ring buffer and its users from their plain source, what MicroPython runs,
+    whatever this install's build (a compiled class cannot be patched to refuse iteration;
+    that the build answers as the source does is tests/test_controller_build.py's). The
+    modules imported before come back after the test."""
+    monkeypatch.setenv(PURE_ENV, "1")
+    for name in _RING_USERS:
+        parent, _, leaf = name.rpartition(".")
+        monkeypatch.setattr(sys.modules[parent], leaf, importlib.import_module(name))
+        monkeypatch.delitem(sys.modules, name)
+    window, motion, tape_end = (importlib.import_module(name) for name in _RING_USERS)
+    assert window.__file__.endswith(".py") and tape_end.RecentRows is window.RecentRows
+    return SimpleNamespace(
+        RecentRows=window.RecentRows,
+        LineAxis=motion.LineAxis,
+        TapeEndLocator=tape_end.TapeEndLocator,
+    )
+
+
 def test_the_line_axis_without_lists_equals_the_list_formulas_bit_for_bit(monkeypatch):
     want = _axis_queries(lambda a, q: (_mean_by_list(a, q, 0.7), _side_by_list(a, q, 0.04)))
-    monkeypatch.setattr(RecentRows, "__iter__", _refuse_rows)
-    got = _axis_queries(lambda a, q: (a.mean(q, 0.7), a.side_reference(q, 0.04)))
+    # This install's build, then the source with its rows refused to iteration.
+    assert _axis_queries(lambda a, q: (a.mean(q, 0.7), a.side_reference(q, 0.04))) == want
+    plain = _plain_source(monkeypatch)
+    monkeypatch.setattr(plain.RecentRows, "__iter__", _refuse_rows)
+    got = _axis_queries(lambda a, q: (a.mean(q, 0.7), a.side_reference(q, 0.04)), plain.LineAxis)
     assert got == want  # floats compared with ==
     assert len(want) > 300
     assert any(w[1][1] is not None for w in want) and any(w[1][1] is None for w in want)
@@ -167,16 +200,21 @@ def _drive(loc: TapeEndLocator, end_m: float, rng: random.Random) -> float:
         s += rng.choice((0.0008, 0.0006, 0.00003))
 
 
-def test_the_tape_end_without_lists_equals_the_list_formulas_bit_for_bit(monkeypatch):
+@pytest.mark.parametrize("build", ["installed", "plain source"])
+def test_the_tape_end_without_lists_equals_the_list_formulas_bit_for_bit(monkeypatch, build):
     rng = random.Random(3)
+    plain = _plain_source(monkeypatch) if build == "plain source" else None
     for end in (0.1, 0.1003, 0.2517, 0.4):
-        loc = TapeEndLocator()
+        loc = TapeEndLocator() if plain is None else plain.TapeEndLocator()
         lost = _drive(loc, end, rng)
         for lag in (0.0, 0.003):
             want = _locate_by_list(loc, lost, 0.04, math.pi / 2, lag)
-            monkeypatch.setattr(RecentRows, "__iter__", _refuse_rows)
-            assert loc.locate(lost, 0.04, math.pi / 2, lag) == want
-            monkeypatch.undo()
+            if plain is not None:  # the rows refused to iteration meanwhile
+                with monkeypatch.context() as patch:
+                    patch.setattr(plain.RecentRows, "__iter__", _refuse_rows)
+                    assert loc.locate(lost, 0.04, math.pi / 2, lag) == want
+            else:
+                assert loc.locate(lost, 0.04, math.pi / 2, lag) == want
             assert want is not None
     assert TapeEndLocator().locate(0.1, 0.04, 0.0, 0.0) is None
 

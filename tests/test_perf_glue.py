@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import inspect
+
 from linefollow_sim.controller.contract import Command, Frame, RobotGeometry
 from linefollow_sim.controller.mission import Mission, MissionParams
 from linefollow_sim.controller.vocab import EXPLORED, FINISHED, LOST, RUNNING
@@ -11,7 +13,15 @@ from linefollow_sim.sim.link.inprocess import InProcessLink
 
 def test_the_missions_flags_are_plain_attributes_that_follow_its_status():
     m = Mission(RobotGeometry(), MissionParams())
-    flags = vars(m)  # instance attributes: the loop reads them without a property's call
+    # Attributes, not properties: the loop reads them without a property's call (the
+    # source's are in the instance's dict; the compiled build's are its native slots).
+    for name in ("done", "waiting_for_start"):
+        assert not isinstance(inspect.getattr_static(type(m), name, None), property), name
+    flags = (
+        vars(m)
+        if hasattr(m, "__dict__")
+        else {k: getattr(m, k) for k in ("done", "waiting_for_start")}
+    )
     assert (flags["done"], flags["waiting_for_start"]) == (False, False)
     for status, done, waiting in (
         (EXPLORED, False, True),

@@ -50,18 +50,20 @@ class LineSensor:
         self, calibration: SensorCalibration, lateral_m: tuple, forward_m: tuple = ()
     ) -> None:
         self.calibration = calibration
-        self._lateral = lateral_m
+        self._lateral: tuple[float, ...] = lateral_m
         # Each sensor's distance ahead of the rearmost (m): how far its reading is held.
         rear = min(forward_m) if forward_m else 0.0
-        self._hold = [x - rear for x in forward_m] if forward_m and max(forward_m) > rear else []
-        self._dark_s = [-1e9] * len(self._hold)  # where each sensor last read dark (m)
-        self._dark_rot = [0.0] * len(self._hold)  # and the rotation then (rad)
+        self._hold: list[float] = (
+            [x - rear for x in forward_m] if forward_m and max(forward_m) > rear else []
+        )
+        self._dark_s: list[float] = [-1e9] * len(self._hold)  # where each sensor last read dark (m)
+        self._dark_rot: list[float] = [0.0] * len(self._hold)  # and the rotation then (rad)
         self._mask = 0
         self._tuned: list | None = None  # the calibration scale the thresholds were set for
-        self._present: list = []
-        self._floor: list = []
-        self._dark_on: list = []
-        self._dark_off: list = []
+        self._present: list[float] = []
+        self._floor: list[float] = []
+        self._dark_on: list[float] = []
+        self._dark_off: list[float] = []
         # The sum of the calibrated readings, not clipped: how much tape the array sees.
         self.darkness = 0.0
 
@@ -107,9 +109,13 @@ class LineSensor:
         # The floor level and signed gain (a light line's readings fall towards it); on a
         # dark line these are the minimum and scale themselves. Indexed, not
         # enumerate(zip(...)): no iterator and no tuple per sensor each tick.
-        lo, gain, lateral = cal.origin(), cal.gains(), self._lateral
+        # (Typed for the compiled build: its arithmetic in doubles, as CPython's here.)
+        lo: list[float] = cal.origin()
+        gain: list[float] = cal.gains()
+        lateral = self._lateral
         for i in range(min(len(raw), len(lateral))):
-            c = (raw[i] - lo[i]) * gain[i]
+            reading: float = raw[i]
+            c = (reading - lo[i]) * gain[i]
             darkness += c
             if c > 1000.0:
                 c = 1000.0

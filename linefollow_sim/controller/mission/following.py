@@ -19,6 +19,10 @@ from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, RUNNING
 
+TYPE_CHECKING = False  # (typing's, which MicroPython lacks: True for mypy only)
+if TYPE_CHECKING:
+    from linefollow_sim.controller.mission.mission import Mission
+
 # A weak branch reading counts only if it began with the robot heading along the line (a
 # follower swinging 10 degrees off it on a bend sees a line as steeply as a branch).
 WEAK_HEADING_RAD = math.radians(5.0)
@@ -46,7 +50,7 @@ class FollowPhase(Phase):
         self.last_offset = 0.0
         self.search_rad = None
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         if s >= m.ignore_until:
             left, right = mask & m.left_group, mask & m.right_group
             begin_s = None
@@ -125,10 +129,10 @@ class FollowPhase(Phase):
         self.seen_ticks += 1
         self.last_offset = offset
         m.axis.add(s, odo.rotation_rad, offset, odo.x_m, odo.y_m)
-        left, right = m.follower.command(offset, t, m.odo)
-        return Command(left, right)
+        l_duty, r_duty = m.follower.command(offset, t, m.odo)  # (left, right above: ints)
+        return Command(l_duty, r_duty)
 
-    def dead_end(self, m, s: float, lost_s: float) -> tuple:
+    def dead_end(self, m: "Mission", s: float, lost_s: float) -> tuple:
         """(ahead_m, axle_side_m): the dead end's point from the axle now, along the
         heading, and the axle's offset to the left of it (``decide``'s terms). From the
         tape's end located in the analog readings when they tell

@@ -103,7 +103,7 @@ class Mission:
         self,
         geometry: RobotGeometry,
         params: MissionParams | None = None,
-        navigator: Navigator | None = None,
+        navigator=None,  # noqa: ANN001 - any object with the navigator contract (duck typed)
     ) -> None:
         params = params if params is not None else MissionParams()
         self.g = geometry
