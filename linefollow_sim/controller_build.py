@@ -26,7 +26,7 @@ from types import ModuleType
 #: Built with mypyc at install (setup.py reads this list): the per-tick work (the line
 #: sensor and its calibration, odometry, the slew limit and wheel speeds, the followers,
 #: the ring buffers and what fills them, the segment recorder, the mission's own step and
-#: its follow phase). Not the followers' parameters (follow_params.py): mypyc makes a
+#: its phases at a junction). Not the followers' parameters (follow_params.py): mypyc makes a
 #: class attribute (a Params' ``FIELDS``) an instance slot, unreadable through the class,
 #: unless declared ClassVar (typing: not on MicroPython). Not ``mission/phase.py``: the
 #: race's and the contest's phases, plain Python, derive from its Phase (an interpreted
@@ -43,6 +43,9 @@ COMPILED_MODULES = (
     "linefollow_sim.controller.segments",
     "linefollow_sim.controller.mission.mission",
     "linefollow_sim.controller.mission.following",
+    "linefollow_sim.controller.mission.crossing",
+    "linefollow_sim.controller.mission.turning",
+    "linefollow_sim.controller.mission.end_zone",
 )
 PURE_ENV = "LFS_PURE_CONTROLLER"
 _ROOT = Path(__file__).resolve().parent.parent

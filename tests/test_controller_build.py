@@ -101,7 +101,8 @@ def test_a_source_newer_than_its_build_runs_instead(tmp_path: Path, monkeypatch)
 # Class attributes the controller reads through its instances only (self.SKIP_M, a
 # phase's name): in the build an instance default, unreadable through the class. Any
 # other must read the same.
-INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M"), ("FollowPhase", "name")}
+PHASES = ("Follow", "Crossing", "ToCentre", "Stop", "BackUp", "Turn", "EndZone", "Reverse")
+INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M")} | {(f"{p}Phase", "name") for p in PHASES}
 
 
 def test_the_builds_classes_read_as_the_sources_do() -> None:

@@ -24,6 +24,10 @@ from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import EXPLORE, FAST, LEFT, RIGHT, RUNNING, STRAIGHT
 
+TYPE_CHECKING = False  # (typing's, which MicroPython lacks: True for mypy only)
+if TYPE_CHECKING:
+    from linefollow_sim.controller.mission.mission import Mission
+
 
 class CrossingPhase(Phase):
     name = "crossing"
@@ -37,7 +41,7 @@ class CrossingPhase(Phase):
         self.weak_from: dict = {}  # way -> where its weak reading began
         self.side_ref: tuple = (0.0, None, None)  # the axle's side offset before the junction
 
-    def begin(self, m, t: float, s: float, begin_s: float | None = None) -> None:
+    def begin(self, m: "Mission", t: float, s: float, begin_s: float | None = None) -> None:
         """The crossing begins; ``begin_s``: it began there already (seen after the fact),
         the line's direction and the side offset read from before that."""
         self.begin_s = m.edge_s if begin_s is None else begin_s
@@ -50,7 +54,7 @@ class CrossingPhase(Phase):
         self.ways = set()
         self.weak_from = {}
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         p = m.p
         if mask == m.all_sensors:
             if self.all_dark_s is None:
@@ -99,7 +103,7 @@ class CrossingPhase(Phase):
             m.go("to_centre")
         return m.hold_axis()
 
-    def side(self, m, way: str, strong: bool, weak: bool) -> bool:
+    def side(self, m: "Mission", way: str, strong: bool, weak: bool) -> bool:
         """Whether this reading shows a branch ``way``, noting it: a strong reading at
         once, a weak one (all of the half but its outermost sensor, also what a line met
         steeply darkens) once it has lasted ``weak_branch_m``."""
@@ -132,7 +136,7 @@ class ToCentrePhase(Phase):
         self.centre_s = centre_s
         self.way = way
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         if s >= self.centre_s - m.p.brake_lead_m:
             m.begin_turn(self.way)
             return STOP

@@ -21,6 +21,10 @@ from linefollow_sim.controller.vocab import (
     STRAIGHT,
 )
 
+TYPE_CHECKING = False  # (typing's, which MicroPython lacks: True for mypy only)
+if TYPE_CHECKING:
+    from linefollow_sim.controller.mission.mission import Mission
+
 # The probe of a pass-through goal: from half a centimetre past the zone's far edge (its
 # nominal size; the array's reading there is the line, not the zone's edge) to 1.5 cm.
 PROBE_FROM_M = 0.005
@@ -49,7 +53,9 @@ class EndZonePhase(Phase):
         self.probing = True
         self.line_on = False
 
-    def probe(self, m, t: float, s: float, mask: int, offset: float | None) -> Command | None:
+    def probe(
+        self, m: "Mission", t: float, s: float, mask: int, offset: float | None
+    ) -> Command | None:
         """Drive the array across the zone; just past its far edge (by the nominal size),
         tape under part of the array, not all of it, is the line going on: the goal is
         a pass-through point with a way straight on. Then decide (None: still crossing)."""
@@ -72,7 +78,7 @@ class EndZonePhase(Phase):
             return m.following.step(m, t, s, mask, offset)
         return None
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         if self.probing:
             cmd = self.probe(m, t, s, mask, offset)
             if cmd is not None:
@@ -96,7 +102,7 @@ class ReversePhase(Phase):
     def __init__(self) -> None:
         self.to_s = 0.0  # back the axle up to here (encoder distance)
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         if s > self.to_s:
             forward = m.hold_axis()
             return Command(-forward[1], -forward[0])

@@ -27,6 +27,10 @@ from linefollow_sim.controller.line_sensor import edge_run_middle, one_dark_run
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, EXPLORE, LEFT, RETURN
 
+TYPE_CHECKING = False  # (typing's, which MicroPython lacks: True for mypy only)
+if TYPE_CHECKING:
+    from linefollow_sim.controller.mission.mission import Mission
+
 
 def turned_offsets(way: str, along_m: float, side_m: float) -> tuple:
     """Where a point lies after the robot turned by ``way``: (ahead, to the left) of the
@@ -47,7 +51,7 @@ class StopPhase(Phase):
         self.pending = ""  # the way to turn once stopped; "" after a turn
         self.turn_s = 0.0  # where the robot stood when its last turn began
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         if abs(m.speed.mps) > m.p.stopped_mps:
             return STOP
         if not self.pending:
@@ -103,7 +107,7 @@ class BackUpPhase(Phase):
     def done_for(self, event: int) -> bool:
         return self.event == event
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         if s > self.to_s + 0.001:
             forward = m.hold_axis(m.p.back_up_duty)
             return Command(-forward[1], -forward[0])
@@ -123,7 +127,7 @@ class TurnPhase(Phase):
         self.aim_rad: float | None = None  # where the new line was last seen to lie
         self.was_blind = False  # the last turn was blind
 
-    def begin(self, m, way: str) -> None:
+    def begin(self, m: "Mission", way: str) -> None:
         self.direction = 1 if way in (LEFT, BACK) else -1
         self.start_rad = m.axis.held_rad
         m.axis.clear()
@@ -133,7 +137,7 @@ class TurnPhase(Phase):
         self.aim_rad = None
         self.was_blind = self.blind
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         turned = (m.odo.rotation_rad - self.start_rad) * self.direction
         if turned > self.max_rad:
             return m.fail(f"turn found no line within {math.degrees(self.max_rad):.0f} deg")
