@@ -25,21 +25,24 @@ from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.sim.loop import simulate
 from linefollow_sim.spec import FirmwareSpec, RunSpec
 from linefollow_sim.controller.mission import MissionParams
+from linefollow_sim.robot.params import RobotParams, load_robot_params
 from linefollow_sim.track import load_maze
 maze = load_maze(sys.argv[1])
 params = MissionParams(follower=sys.argv[2], algorithm=sys.argv[3])
-report = build_report(simulate(RunSpec(maze, seed=2, firmware=FirmwareSpec(params=params))))
+robot = load_robot_params(sys.argv[4]) if sys.argv[4] else RobotParams()
+spec = RunSpec(maze, seed=2, robot=robot, firmware=FirmwareSpec(params=params))
+report = build_report(simulate(spec))
 report.pop("wall_time_s")
 print(json.dumps({"build": controller_build(), "report": report}))
 """
 
 
-def _run(pure: bool, maze: str, follower: str, algorithm: str) -> dict:
+def _run(pure: bool, maze: str, follower: str, algorithm: str, robot: str) -> dict:
     env = {k: v for k, v in os.environ.items() if k != PURE_ENV}
     if pure:
         env[PURE_ENV] = "1"
     proc = subprocess.run(
-        [sys.executable, "-c", _CHILD, str(ROOT / "mazes" / maze), follower, algorithm],
+        [sys.executable, "-c", _CHILD, str(ROOT / "mazes" / maze), follower, algorithm, robot],
         capture_output=True,
         text=True,
         env=env,
@@ -59,19 +62,23 @@ def test_this_install_runs_the_compiled_build() -> None:
 
 
 @pytest.mark.parametrize(
-    ("maze", "follower", "algorithm"),
+    ("maze", "follower", "algorithm", "robot"),
     [
-        ("paper_fig2.toml", "pid", "mapping"),
-        ("tree_deep.toml", "bangbang", "preference"),
+        ("paper_fig2.toml", "pid", "mapping", ""),
+        ("tree_deep.toml", "bangbang", "preference", ""),
         # The race's and the follow mode's phases (plain Python) on the compiled mission.
-        ("circuit.toml", "pid", "race"),
-        ("contest/contest_19mm.toml", "pid", "follow"),
+        ("circuit.toml", "pid", "race", ""),
+        ("contest/contest_19mm.toml", "pid", "follow", ""),
+        # RC sensors (floats where an ADC gives ints) and a staggered array.
+        ("paper_fig2.toml", "paper", "mapping", "firmware/pololu_3pi_2040/robot.toml"),
     ],
 )
 def test_the_compiled_and_the_source_controller_report_the_same(
-    maze: str, follower: str, algorithm: str
+    maze: str, follower: str, algorithm: str, robot: str
 ) -> None:
-    compiled, pure = _run(False, maze, follower, algorithm), _run(True, maze, follower, algorithm)
+    robot = str(ROOT / robot) if robot else ""
+    compiled = _run(False, maze, follower, algorithm, robot)
+    pure = _run(True, maze, follower, algorithm, robot)
     assert (compiled["build"], pure["build"]) == ("compiled", "python")
     a, b = compiled["report"], pure["report"]
     assert a.pop("generator").endswith("compiled controller)")

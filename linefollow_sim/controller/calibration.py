@@ -43,10 +43,10 @@ class SensorCalibration:
         self.maximum: list = [-1] * count
         self._recent: list = []  # the last _TAPS raw frames
         self._last: tuple | None = None
-        self._step_sum = [0] * count
+        self._step_sum: list = [0] * count  # (ints, or floats from an RC sensor)
         self._steps = 0
         self._scale: list | None = None
-        self._sum = [0] * count  # each sensor's readings summed over the sweep
+        self._sum: list = [0] * count  # each sensor's readings summed over the sweep
         self._frames = 0
         self.light = False  # True: the line is the low extreme (see set_polarity)
         self._gains: list | None = None
@@ -86,7 +86,7 @@ class SensorCalibration:
             return
         lo, hi = self.minimum, self.maximum
         for i in range(self.count):
-            total = 0
+            total: int | float = 0  # counts, or an RC sensor's linearised floats
             for frame in recent:
                 total += frame[i]
             v = total / _TAPS

@@ -49,8 +49,8 @@ class Odometry:
     def update(self, frame: Frame) -> None:
         if self._l0 is None:
             self._l0, self._r0 = frame.left_counts, frame.right_counts
-        left = (frame.left_counts - self._l0) * self._m_per_count
-        right = (frame.right_counts - self._r0) * self._m_per_count
+        left: float = (frame.left_counts - self._l0) * self._m_per_count
+        right: float = (frame.right_counts - self._r0) * self._m_per_count
         dl, dr = left - self.left_m, right - self.right_m
         self.left_m, self.right_m = left, right
         dl *= self._left_k

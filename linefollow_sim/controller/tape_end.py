@@ -37,11 +37,14 @@ class TapeEndLocator:
         # Rows of floats in one array (a heap of tuples cost MicroPython 40 kB); a missing
         # offset is kept as NaN.
         self._trace = RecentRows(samples, 7)
-        self._last: tuple | None = None
+        # Where the last kept tick was (distance m, heading rad): two floats, no tuple a tick.
+        self._has_last = False
+        self._last_s = 0.0
+        self._last_heading = 0.0
 
     def clear(self) -> None:
         self._trace.clear()
-        self._last = None
+        self._has_last = False
 
     def add(
         self,
@@ -53,14 +56,15 @@ class TapeEndLocator:
         heading_rad: float,
         offset_m: float | None,
     ) -> None:
-        last = self._last
         if (
-            last is not None
-            and abs(s_m - last[0]) < MIN_MOVE_M
-            and abs(heading_rad - last[4]) < (MIN_TURN_RAD)
+            self._has_last
+            and abs(s_m - self._last_s) < MIN_MOVE_M
+            and abs(heading_rad - self._last_heading) < (MIN_TURN_RAD)
         ):
             return  # standing still: keep the trace for what the robot passes over
-        self._last = (s_m, darkness, x_m, y_m, heading_rad, offset_m, t_s)
+        self._has_last = True
+        self._last_s = s_m
+        self._last_heading = heading_rad
         self._trace.append(
             (s_m, darkness, x_m, y_m, heading_rad, _NAN if offset_m is None else offset_m, t_s)
         )

@@ -55,7 +55,7 @@ class RecentRows:
     robot's heap until no 2 kB block was left.
     """
 
-    __slots__ = ("_data", "_size", "_width", "_count", "_next")
+    __slots__ = ("_data", "_view", "_size", "_width", "_count", "_next")
 
     def __init__(self, size: int, width: int) -> None:
         if size < 1 or width < 1:
@@ -63,15 +63,18 @@ class RecentRows:
         self._size = size
         self._width = width
         self._data = array("d", [0.0] * (size * width))
+        # Written through a view: an array's item assignment parses its float as a
+        # function's argument (CPython's PyArg_Parse), a view's converts it directly.
+        self._view = memoryview(self._data)
         self._count = 0
         self._next = 0  # the row the next append writes
 
     def append(self, row: tuple) -> None:
         w = self._width
         base = self._next * w
-        data = self._data
+        view = self._view
         for k in range(w):
-            data[base + k] = row[k]
+            view[base + k] = row[k]
         self._next = (self._next + 1) % self._size
         if self._count < self._size:
             self._count += 1
