@@ -483,6 +483,27 @@ static PyObject *TickCore_sense(TickCore *self, PyObject *unused) {
     return Py_BuildValue("(dddNNN)", x, y, heading, lc, rc, ir);
 }
 
+/* (x, y, heading, last): a 4-tuple made directly (Py_BuildValue parses its format string
+ * each call: a thousand instructions a tick). Steals ``last``. */
+static PyObject *pose_and(double x, double y, double heading, PyObject *last) {
+    PyObject *out = PyTuple_New(4);
+    PyObject *px = PyFloat_FromDouble(x), *py = PyFloat_FromDouble(y);
+    PyObject *ph = PyFloat_FromDouble(heading);
+    if (out == NULL || px == NULL || py == NULL || ph == NULL) {
+        Py_XDECREF(out);
+        Py_XDECREF(px);
+        Py_XDECREF(py);
+        Py_XDECREF(ph);
+        Py_DECREF(last);
+        return NULL;
+    }
+    PyTuple_SET_ITEM(out, 0, px);
+    PyTuple_SET_ITEM(out, 1, py);
+    PyTuple_SET_ITEM(out, 2, ph);
+    PyTuple_SET_ITEM(out, 3, last);
+    return out;
+}
+
 /* (x_m, y_m, heading_rad, Frame(t_s, ir, left_counts, right_counts, button)): the Frame
  * made as tuple.__new__ makes a tuple subclass's (tp_alloc, then the items). */
 static PyObject *sense_frame(TickCore *self, PyObject *t_s, PyObject *button) {
@@ -507,7 +528,7 @@ static PyObject *sense_frame(TickCore *self, PyObject *t_s, PyObject *button) {
     PyTuple_SET_ITEM(frame, 2, lc);
     PyTuple_SET_ITEM(frame, 3, rc);
     PyTuple_SET_ITEM(frame, 4, button);
-    return Py_BuildValue("(dddN)", x, y, heading, frame);
+    return pose_and(x, y, heading, frame);
 }
 
 static int check_frame_args(PyObject *t_s, PyObject *button) {

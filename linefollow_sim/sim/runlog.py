@@ -8,7 +8,8 @@ calls them, stored once in ``stages`` / ``phases`` and indexed per row.
 
 from __future__ import annotations
 
-from array import array
+from collections.abc import Sequence
+from itertools import chain
 
 import numpy as np
 
@@ -23,13 +24,16 @@ class RunLog:
         self._phase_ids: dict[str, int] = {}
         self._stage_ids: dict[str, int] = {}
         self.marks: list[tuple[float, str]] = []  # (t_s, what happened)
-        # A row is two tuples appended (a list's append is cheap; 15 typed-array appends a
-        # row were not), turned into numpy every CHUNK_ROWS rows: memory stays the arrays'.
+        # A row is three tuples appended (a list's append is cheap; 15 typed-array appends
+        # a row were not, nor an int16 array's extend by the IR counts), turned into numpy
+        # every CHUNK_ROWS rows (np.fromiter over the values: np.array over a list of
+        # tuples costs several times more): memory stays the arrays'.
         self._float_rows: list[tuple[float, ...]] = []
         self._int_rows: list[tuple[int, int, int, int]] = []
+        self._ir_rows: list[tuple[int, ...]] = []
         self._chunks: list[tuple[np.ndarray, np.ndarray]] = []
+        self._ir_chunks: list[np.ndarray] = []
         self._n = 0
-        self._ir = array("h")
         self.finished = False
         # The columns as numpy arrays, filled by finish().
         self.t_s = self.x_m = self.y_m = self.heading_rad = np.zeros(0)
@@ -90,7 +94,7 @@ class RunLog:
             )
         )
         self._int_rows.append((p, st, counts[0], counts[1]))
-        self._ir.extend(ir_raw)
+        self._ir_rows.append(ir_raw)
         self._n += 1
         if len(rows) >= CHUNK_ROWS:
             self._flush()
@@ -98,11 +102,15 @@ class RunLog:
     def _flush(self) -> None:
         """The rows kept as tuples so far, as one chunk: a (columns, rows) array each of
         the floats and the integers."""
-        if self._float_rows:
-            floats = np.array(self._float_rows, dtype=np.float64).reshape(-1, len(_FLOATS))
-            ints = np.array(self._int_rows, dtype=np.int64).reshape(-1, len(_INTS))
+        n = len(self._float_rows)
+        if n:
+            floats = _values(self._float_rows, np.float64, n * len(_FLOATS))
+            ints = _values(self._int_rows, np.int64, n * len(_INTS))
+            ir = _values(self._ir_rows, np.int16, n * self.sensor_count)
+            floats, ints = floats.reshape(-1, len(_FLOATS)), ints.reshape(-1, len(_INTS))
             self._chunks.append((floats.T.copy(), ints.T.copy()))
-            self._float_rows, self._int_rows = [], []
+            self._ir_chunks.append(ir)
+            self._float_rows, self._int_rows, self._ir_rows = [], [], []
 
     def mark(self, t_s: float, label: str) -> None:
         """Note an event of the run (e.g. the robot put back on the start)."""
@@ -121,7 +129,8 @@ class RunLog:
             setattr(self, name, floats[k])
         for k, name in enumerate(_INTS):
             setattr(self, name, ints[k])
-        ir = np.frombuffer(self._ir, dtype=np.int16) if self._ir else np.zeros(0, np.int16)
+        ir = np.concatenate(self._ir_chunks) if self._ir_chunks else np.zeros(0, np.int16)
+        self._ir_chunks = [ir]  # one chunk: finish() again gives the same
         self.ir_raw = ir.reshape(-1, self.sensor_count)
         self.finished = True
 
@@ -133,6 +142,11 @@ class RunLog:
 
     def __len__(self) -> int:
         return self._n
+
+
+def _values(rows: Sequence[tuple[float, ...]], dtype: type, n: int) -> np.ndarray:
+    """The rows' values in order, as one flat array of ``dtype`` (``n`` of them)."""
+    return np.fromiter(chain.from_iterable(rows), dtype=dtype, count=n)
 
 
 _FLOATS = (
