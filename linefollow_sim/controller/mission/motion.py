@@ -5,7 +5,6 @@ Small pieces the phases share, each from encoder data only.
 
 import math
 
-from linefollow_sim.controller.contract import Command
 from linefollow_sim.controller.window import RecentRows, RecentWindow
 
 
@@ -42,7 +41,9 @@ class SlewLimiter:
         self._out = (left, right)
         if left == cmd[0] and right == cmd[1]:
             return cmd
-        return Command(left, right)
+        # A plain pair (the contract's Command is any pair): a namedtuple's constructor is
+        # a Python function, ten times a tuple's cost, and this runs on most ticks.
+        return left, right
 
 
 class WheelSpeed:

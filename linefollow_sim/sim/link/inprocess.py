@@ -45,7 +45,13 @@ class InProcessLink(Link):
         fw = self.fw
         try:
             cmd = self._step(frame)
-            if type(cmd) is Command and type(cmd[0]) is float and type(cmd[1]) is float:
+            kind = type(cmd)  # a Command, or a plain pair (the built-in slew limit's)
+            if (
+                (kind is Command or kind is tuple)
+                and len(cmd) == 2
+                and type(cmd[0]) is float
+                and type(cmd[1]) is float
+            ):
                 l_duty, r_duty = cmd  # the common case, checked without a call
                 if not (-1.0 <= l_duty <= 1.0 and -1.0 <= r_duty <= 1.0):
                     check_duties(l_duty, r_duty)
