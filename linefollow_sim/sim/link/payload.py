@@ -95,6 +95,18 @@ def text_member(name: str, value: Any) -> str:
 
 def pose_value(pose: Any) -> tuple[float, float, float]:
     """``pose_estimate()``'s (x_m, y_m, heading_rad): three finite, bounded numbers."""
+    if type(pose) is tuple and len(pose) == 3:  # the usual answer, checked without a loop
+        x, y, h = pose
+        # (NaN and infinities fail the bounds: the checks below name them.)
+        if (
+            type(x) is float
+            and type(y) is float
+            and type(h) is float
+            and abs(x) <= MAX_POSE_M
+            and abs(y) <= MAX_POSE_M
+            and abs(h) <= MAX_POSE_M
+        ):
+            return x, y, h
     try:
         x, y, h = pose
     except (TypeError, ValueError):
