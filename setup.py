@@ -25,10 +25,12 @@ def controller_extensions() -> list:
     if os.environ.get("LFS_PURE_CONTROLLER") == "1":
         return []
     names = []
-    for line in (HERE / "linefollow_sim" / "controller_build.py").read_text().splitlines():
-        text = line.strip().strip(",").strip('"')
-        if text.startswith("linefollow_sim.controller."):
-            names.append(text)
+    text = (HERE / "linefollow_sim" / "controller_build.py").read_text()
+    listed = text[text.index("COMPILED_MODULES = (") :].split(")", 1)[0]
+    for line in listed.splitlines()[1:]:
+        name = line.strip().strip(",").strip('"')
+        if name.startswith("linefollow_sim."):
+            names.append(name)
     paths = [str(Path(*n.split(".")).with_suffix(".py")) for n in names]
     try:
         from mypyc.build import mypycify

@@ -26,7 +26,9 @@ from types import ModuleType
 #: Built with mypyc at install (setup.py reads this list): the per-tick work (the line
 #: sensor and its calibration, odometry, the slew limit and wheel speeds, the followers,
 #: the ring buffers and what fills them, the segment recorder, the mission's own step and
-#: its phases at a junction). Not the followers' parameters (follow_params.py): mypyc makes a
+#: its phases at a junction), and the simulator's loop (sim/loop.py: its tick's
+#: bookkeeping in C; the link, which other links derive from, stays Python).
+#: Not the followers' parameters (follow_params.py): mypyc makes a
 #: class attribute (a Params' ``FIELDS``) an instance slot, unreadable through the class,
 #: unless declared ClassVar (typing: not on MicroPython). Not ``mission/phase.py``: the
 #: race's and the contest's phases, plain Python, derive from its Phase (an interpreted
@@ -46,6 +48,7 @@ COMPILED_MODULES = (
     "linefollow_sim.controller.mission.crossing",
     "linefollow_sim.controller.mission.turning",
     "linefollow_sim.controller.mission.end_zone",
+    "linefollow_sim.sim.loop",
 )
 PURE_ENV = "LFS_PURE_CONTROLLER"
 _ROOT = Path(__file__).resolve().parent.parent

@@ -125,7 +125,11 @@ def test_the_builds_classes_read_as_the_sources_do() -> None:
         spec = importlib.util.spec_from_file_location("_source_of_" + name, _source(name))
         assert spec is not None and spec.loader is not None
         source = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(source)
+        sys.modules[spec.name] = source  # (a dataclass's annotations resolve through it)
+        try:
+            spec.loader.exec_module(source)
+        finally:
+            del sys.modules[spec.name]
         for cls_name, cls in vars(source).items():
             if not inspect.isclass(cls) or cls.__module__ != source.__name__:
                 continue
@@ -136,6 +140,8 @@ def test_the_builds_classes_read_as_the_sources_do() -> None:
                     continue  # a __slots__ entry, a method
                 if (cls_name, attr) in INSTANCE_DEFAULTS:
                     continue
+                if attr in getattr(cls, "__dataclass_fields__", {}):
+                    continue  # a dataclass field's default: an instance's, by construction
                 assert getattr(getattr(built, cls_name), attr) == value, (name, cls_name, attr)
     from linefollow_sim.controller.mission.following import FollowPhase
     from linefollow_sim.controller.mission.motion import LineAxis
