@@ -54,6 +54,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 SIZES = {10: (5, 5, 0.3), 30: (8, 8, 0.3), 100: (14, 14, 0.35), 300: (24, 24, 0.35)}
 CORE_ENV = "LINEFOLLOW_SIM_TICK_CORE"
+# Under valgrind, for counts that repeat: one BLAS/OpenMP thread (idle worker threads spin
+# under valgrind's serialised scheduler and their instructions count too: paper_fig2's
+# tick read 31k to 37k from run to run with them, 37.5k every time without) and one hash
+# seed.
+VALGRIND_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "PYTHONHASHSEED": "0"}
 
 # The modules whose import time `startup` shows (cumulative, as -X importtime counts).
 STARTUP_MODULES = (
@@ -242,7 +247,9 @@ def bench_startup(repeat: int) -> None:
         for code in ("pass", "import linefollow_sim.cli"):
             argv = ["valgrind", "--tool=cachegrind", "--cache-sim=no"]
             argv += ["--cachegrind-out-file=/dev/null", sys.executable, "-c", code]
-            proc = subprocess.run(argv, capture_output=True, text=True)
+            proc = subprocess.run(
+                argv, capture_output=True, text=True, env=dict(os.environ, **VALGRIND_ENV)
+            )
             refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
             count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
             print(f"{'python -c ' + repr(code):<40} {count / 1e9:>8.3f} G instructions (valgrind)")
@@ -341,7 +348,7 @@ def bench_instructions() -> None:
                     argv + [str(maze), str(sim_s)],
                     capture_output=True,
                     text=True,
-                    env=dict(os.environ, **{CORE_ENV: core}),
+                    env=dict(os.environ, **VALGRIND_ENV, **{CORE_ENV: core}),
                 )
                 refs = [
                     ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln
@@ -362,7 +369,8 @@ def bench_instructions() -> None:
             argv = ["valgrind", "--tool=cachegrind", "--cache-sim=no"]
             argv += ["--cachegrind-out-file=/dev/null", sys.executable, "-m", "linefollow_sim"]
             argv += ["run", str(maze), "--no-png", "--quiet", "--out", str(tmp / "out")]
-            proc = subprocess.run(argv, capture_output=True, text=True, cwd=tmp)
+            env = dict(os.environ, **VALGRIND_ENV)
+            proc = subprocess.run(argv, capture_output=True, text=True, cwd=tmp, env=env)
             refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
             count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
             print(f"whole run --no-png, {name:<24} {count / 1e9:>6.2f} G instructions", flush=True)
@@ -371,7 +379,8 @@ def bench_instructions() -> None:
 def _valgrind_count(argv: list[str]) -> tuple[int, int]:
     """(instructions, TICKS printed) of ``python argv`` under cachegrind."""
     cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null"]
-    proc = subprocess.run(cmd + [sys.executable, *argv], capture_output=True, text=True)
+    env = dict(os.environ, **VALGRIND_ENV)
+    proc = subprocess.run(cmd + [sys.executable, *argv], capture_output=True, text=True, env=env)
     refs = [ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln]
     ticks = [ln for ln in proc.stdout.splitlines() if ln.startswith("TICKS ")]
     if not refs or not ticks:
