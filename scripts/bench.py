@@ -213,17 +213,17 @@ def _measured(
     return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024, text
 
 
-def _whole_run(maze: Path, core: str, out: Path) -> tuple[float, float, float, float]:
-    """(wall s, CPU s, simulated s, peak RSS MiB) of one ``python -m linefollow_sim run
-    --no-png`` process (as the script runs: its fast exit included)."""
+def _whole_run(maze: Path, core: str, out: Path) -> tuple[float, float, float, float, str]:
+    """(wall s, CPU s, simulated s, peak RSS MiB, status) of one ``python -m
+    linefollow_sim run --no-png`` process (as the script runs: its fast exit included). A
+    run that ends without the goal (a large maze past mapping.max_points) is still a run
+    of that many simulated seconds: its status is printed beside the figure."""
     env = dict(os.environ, **{CORE_ENV: core})
     argv = [sys.executable, "-m", "linefollow_sim", "run", str(maze), "--no-png", "--quiet"]
     # cwd: away from a source tree, whose package `-m` would run before PYTHONPATH's.
     wall, cpu, rss, _ = _measured(argv + ["--out", str(out)], env, cwd=out.parent)
     report = json.loads((out / "report.json").read_text())
-    if report["status"] != "ok":
-        raise SystemExit(f"bench: {maze} ended {report['status']}: {report['reason']}")
-    return wall, cpu, float(report["sim_time_s"]), rss
+    return wall, cpu, float(report["sim_time_s"]), rss, str(report["status"])
 
 
 def bench_startup(repeat: int) -> None:
@@ -272,7 +272,7 @@ def bench_process(repeat: int, quick: bool) -> None:
     print("== whole process: `linefollow-sim run MAZE --no-png` (start-up included) ==")
     print(
         f"{'maze':<28} {'core':<9} {'simulated s':>11} {'wall s':>7} {'x real time':>11} "
-        f"{'CPU s':>6} {'x per CPU s':>11} {'peak RSS MiB':>12}"
+        f"{'CPU s':>6} {'x per CPU s':>11} {'peak RSS MiB':>12} status"
     )
     with tempfile.TemporaryDirectory() as tmp_s:
         tmp = Path(tmp_s)
@@ -289,7 +289,7 @@ def bench_process(repeat: int, quick: bool) -> None:
                 sim_s, rss = runs[0][2], min(r[3] for r in runs)
                 print(
                     f"{name:<28} {core:<9} {sim_s:>11.1f} {wall:>7.2f} {sim_s / wall:>10.0f}x "
-                    f"{cpu:>6.2f} {sim_s / cpu:>10.0f}x {rss:>12.0f}",
+                    f"{cpu:>6.2f} {sim_s / cpu:>10.0f}x {rss:>12.0f} {runs[0][4]}",
                     flush=True,
                 )
 
