@@ -1,6 +1,6 @@
 """Benchmarks: figures printed, never asserted in tests (machines here are shared and noisy).
 
-    python scripts/bench.py [--only startup,process,loop,instructions,glue,wall,batch,
+    python scripts/bench.py [--only startup,process,loop,instructions,glue,wall,big,batch,
                              scaling,validate,curves,patches] [--quick] [--repeat N]
 
 - ``startup``: the interpreter alone, then each import a run makes (``python -X
@@ -21,6 +21,10 @@
   tick core (the same run's recorded commands replayed by a firmware that does nothing
   else, so the world moves the same); the firmware's step (the built-in firmware stepped
   over the same recorded frames, once against twice).
+- ``big``: a generated 60x60 maze (``linefollow-sim generate --cols 60 --rows 60 --loops
+  0.35 --seed 1``) run whole in a fresh process, its floor's raster budget raised to
+  2500 MB (its 1 mm raster is 1.9 GB, over the 1024 MB default): wall and CPU time, the
+  status, peak RSS.
 - ``batch``: ``batch`` throughput over the bundled mazes (robot-seconds per wall second,
   and per CPU second of the workers and the parent) with 1 and 2 workers.
 - ``scaling``: mapping runs on generated mazes of about 10, 30, 100 and 300 junctions, each
@@ -50,6 +54,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 SIZES = {10: (5, 5, 0.3), 30: (8, 8, 0.3), 100: (14, 14, 0.35), 300: (24, 24, 0.35)}
 CORE_ENV = "LINEFOLLOW_SIM_TICK_CORE"
+# Under valgrind, for counts that repeat: one BLAS/OpenMP thread (idle worker threads spin
+# under valgrind's serialised scheduler and their instructions count too: paper_fig2's
+# tick read 31k to 37k from run to run with them, 37.5k every time without) and one hash
+# seed.
+VALGRIND_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "PYTHONHASHSEED": "0"}
 
 # The modules whose import time `startup` shows (cumulative, as -X importtime counts).
 STARTUP_MODULES = (
@@ -134,6 +143,23 @@ else:
     print("TICKS", 0 if mode == "step1" else n - 500)  # ticks stepped twice
 """
 
+# For `big`: a whole run in a fresh process (start-up included), its raster budget raised.
+_BIG_CHILD = r"""
+import json, resource, sys, time
+from linefollow_sim.evaluation.report import build_report
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import RunSpec, SimParams
+from linefollow_sim.track import load_maze
+maze = load_maze(sys.argv[1])
+result = simulate(RunSpec(maze, seed=1, sim=SimParams(max_raster_mb=float(sys.argv[2]))))
+build_report(result)
+print(json.dumps({
+    "status": result.status, "reason": result.reason, "sim_s": result.sim_time_s,
+    "loop_wall_s": result.wall_time_s, "points": len(maze.points),
+    "max_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+}))
+"""
+
 _SCALING_CHILD = r"""
 import json, resource, sys, time
 from linefollow_sim.track.generate import generate, junction_count
@@ -187,17 +213,17 @@ def _measured(
     return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024, text
 
 
-def _whole_run(maze: Path, core: str, out: Path) -> tuple[float, float, float, float]:
-    """(wall s, CPU s, simulated s, peak RSS MiB) of one ``python -m linefollow_sim run
-    --no-png`` process (as the script runs: its fast exit included)."""
+def _whole_run(maze: Path, core: str, out: Path) -> tuple[float, float, float, float, str]:
+    """(wall s, CPU s, simulated s, peak RSS MiB, status) of one ``python -m
+    linefollow_sim run --no-png`` process (as the script runs: its fast exit included). A
+    run that ends without the goal (a large maze past mapping.max_points) is still a run
+    of that many simulated seconds: its status is printed beside the figure."""
     env = dict(os.environ, **{CORE_ENV: core})
     argv = [sys.executable, "-m", "linefollow_sim", "run", str(maze), "--no-png", "--quiet"]
     # cwd: away from a source tree, whose package `-m` would run before PYTHONPATH's.
     wall, cpu, rss, _ = _measured(argv + ["--out", str(out)], env, cwd=out.parent)
     report = json.loads((out / "report.json").read_text())
-    if report["status"] != "ok":
-        raise SystemExit(f"bench: {maze} ended {report['status']}: {report['reason']}")
-    return wall, cpu, float(report["sim_time_s"]), rss
+    return wall, cpu, float(report["sim_time_s"]), rss, str(report["status"])
 
 
 def bench_startup(repeat: int) -> None:
@@ -221,7 +247,9 @@ def bench_startup(repeat: int) -> None:
         for code in ("pass", "import linefollow_sim.cli"):
             argv = ["valgrind", "--tool=cachegrind", "--cache-sim=no"]
             argv += ["--cachegrind-out-file=/dev/null", sys.executable, "-c", code]
-            proc = subprocess.run(argv, capture_output=True, text=True)
+            proc = subprocess.run(
+                argv, capture_output=True, text=True, env=dict(os.environ, **VALGRIND_ENV)
+            )
             refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
             count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
             print(f"{'python -c ' + repr(code):<40} {count / 1e9:>8.3f} G instructions (valgrind)")
@@ -244,7 +272,7 @@ def bench_process(repeat: int, quick: bool) -> None:
     print("== whole process: `linefollow-sim run MAZE --no-png` (start-up included) ==")
     print(
         f"{'maze':<28} {'core':<9} {'simulated s':>11} {'wall s':>7} {'x real time':>11} "
-        f"{'CPU s':>6} {'x per CPU s':>11} {'peak RSS MiB':>12}"
+        f"{'CPU s':>6} {'x per CPU s':>11} {'peak RSS MiB':>12} status"
     )
     with tempfile.TemporaryDirectory() as tmp_s:
         tmp = Path(tmp_s)
@@ -261,7 +289,7 @@ def bench_process(repeat: int, quick: bool) -> None:
                 sim_s, rss = runs[0][2], min(r[3] for r in runs)
                 print(
                     f"{name:<28} {core:<9} {sim_s:>11.1f} {wall:>7.2f} {sim_s / wall:>10.0f}x "
-                    f"{cpu:>6.2f} {sim_s / cpu:>10.0f}x {rss:>12.0f}",
+                    f"{cpu:>6.2f} {sim_s / cpu:>10.0f}x {rss:>12.0f} {runs[0][4]}",
                     flush=True,
                 )
 
@@ -320,7 +348,7 @@ def bench_instructions() -> None:
                     argv + [str(maze), str(sim_s)],
                     capture_output=True,
                     text=True,
-                    env=dict(os.environ, **{CORE_ENV: core}),
+                    env=dict(os.environ, **VALGRIND_ENV, **{CORE_ENV: core}),
                 )
                 refs = [
                     ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln
@@ -341,7 +369,8 @@ def bench_instructions() -> None:
             argv = ["valgrind", "--tool=cachegrind", "--cache-sim=no"]
             argv += ["--cachegrind-out-file=/dev/null", sys.executable, "-m", "linefollow_sim"]
             argv += ["run", str(maze), "--no-png", "--quiet", "--out", str(tmp / "out")]
-            proc = subprocess.run(argv, capture_output=True, text=True, cwd=tmp)
+            env = dict(os.environ, **VALGRIND_ENV)
+            proc = subprocess.run(argv, capture_output=True, text=True, cwd=tmp, env=env)
             refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
             count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
             print(f"whole run --no-png, {name:<24} {count / 1e9:>6.2f} G instructions", flush=True)
@@ -350,7 +379,8 @@ def bench_instructions() -> None:
 def _valgrind_count(argv: list[str]) -> tuple[int, int]:
     """(instructions, TICKS printed) of ``python argv`` under cachegrind."""
     cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null"]
-    proc = subprocess.run(cmd + [sys.executable, *argv], capture_output=True, text=True)
+    env = dict(os.environ, **VALGRIND_ENV)
+    proc = subprocess.run(cmd + [sys.executable, *argv], capture_output=True, text=True, env=env)
     refs = [ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln]
     ticks = [ln for ln in proc.stdout.splitlines() if ln.startswith("TICKS ")]
     if not refs or not ticks:
@@ -419,6 +449,27 @@ def bench_wall(repeat: int) -> None:
             base = per_tick
         else:
             print(f"the wall's cost: {per_tick - base:.1f} us per tick, {start:.3f} s to start")
+
+
+def bench_big() -> None:
+    """The 60x60 maze, whole: generated by the CLI, run in a fresh process."""
+    print("== a generated 60x60 maze, loops 0.35, seed 1 (whole process, raster budget 2500 MB) ==")
+    with tempfile.TemporaryDirectory() as tmp:
+        maze = Path(tmp) / "generated_60x60.toml"
+        gen = [sys.executable, "-m", "linefollow_sim", "generate", "--cols", "60", "--rows", "60"]
+        gen += ["--loops", "0.35", "--seed", "1", "-o", str(maze)]
+        subprocess.run(gen, check=True, capture_output=True, cwd=tmp)
+        wall, cpu, rss, text = _measured([sys.executable, "-c", _BIG_CHILD, str(maze), "2500"])
+    got = json.loads(text.splitlines()[-1])
+    print(
+        f"{got['points']} points; {got['status']} after {got['sim_s']:.1f} simulated s "
+        f"({got['reason'] or 'ok'})"
+    )
+    print(
+        f"wall {wall:.1f} s ({got['sim_s'] / wall:.0f}x real time), CPU {cpu:.1f} s "
+        f"({got['sim_s'] / cpu:.0f}x), of which the loop {got['loop_wall_s']:.1f} s; "
+        f"peak RSS {rss:.0f} MiB"
+    )
 
 
 def bench_batch(seeds: int) -> None:
@@ -588,7 +639,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--only",
-        default="startup,process,loop,instructions,glue,wall,batch,scaling,validate,curves,patches",
+        default="startup,process,loop,instructions,glue,wall,big,batch,scaling,validate,curves,"
+        "patches",
     )
     ap.add_argument("--quick", action="store_true", help="one repeat, small mazes only")
     ap.add_argument("--repeat", type=int, default=3, help="runs per figure (the best is shown)")
@@ -608,6 +660,8 @@ def main() -> None:
         bench_glue()
     if "wall" in parts:
         bench_wall(repeat)
+    if "big" in parts:
+        bench_big()
     if "batch" in parts:
         bench_batch(1 if args.quick else 3)
     if "scaling" in parts:

@@ -8,6 +8,7 @@ import json
 import os
 import subprocess
 import sys
+import types
 from pathlib import Path
 
 import pytest
@@ -24,21 +25,24 @@ from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.sim.loop import simulate
 from linefollow_sim.spec import FirmwareSpec, RunSpec
 from linefollow_sim.controller.mission import MissionParams
+from linefollow_sim.robot.params import RobotParams, load_robot_params
 from linefollow_sim.track import load_maze
 maze = load_maze(sys.argv[1])
 params = MissionParams(follower=sys.argv[2], algorithm=sys.argv[3])
-report = build_report(simulate(RunSpec(maze, seed=2, firmware=FirmwareSpec(params=params))))
+robot = load_robot_params(sys.argv[4]) if sys.argv[4] else RobotParams()
+spec = RunSpec(maze, seed=2, robot=robot, firmware=FirmwareSpec(params=params))
+report = build_report(simulate(spec))
 report.pop("wall_time_s")
 print(json.dumps({"build": controller_build(), "report": report}))
 """
 
 
-def _run(pure: bool, maze: str, follower: str, algorithm: str) -> dict:
+def _run(pure: bool, maze: str, follower: str, algorithm: str, robot: str) -> dict:
     env = {k: v for k, v in os.environ.items() if k != PURE_ENV}
     if pure:
         env[PURE_ENV] = "1"
     proc = subprocess.run(
-        [sys.executable, "-c", _CHILD, str(ROOT / "mazes" / maze), follower, algorithm],
+        [sys.executable, "-c", _CHILD, str(ROOT / "mazes" / maze), follower, algorithm, robot],
         capture_output=True,
         text=True,
         env=env,
@@ -58,13 +62,23 @@ def test_this_install_runs_the_compiled_build() -> None:
 
 
 @pytest.mark.parametrize(
-    ("maze", "follower", "algorithm"),
-    [("paper_fig2.toml", "pid", "mapping"), ("tree_deep.toml", "bangbang", "preference")],
+    ("maze", "follower", "algorithm", "robot"),
+    [
+        ("paper_fig2.toml", "pid", "mapping", ""),
+        ("tree_deep.toml", "bangbang", "preference", ""),
+        # The race's and the follow mode's phases (plain Python) on the compiled mission.
+        ("circuit.toml", "pid", "race", ""),
+        ("contest/contest_19mm.toml", "pid", "follow", ""),
+        # RC sensors (floats where an ADC gives ints) and a staggered array.
+        ("paper_fig2.toml", "paper", "mapping", "firmware/pololu_3pi_2040/robot.toml"),
+    ],
 )
 def test_the_compiled_and_the_source_controller_report_the_same(
-    maze: str, follower: str, algorithm: str
+    maze: str, follower: str, algorithm: str, robot: str
 ) -> None:
-    compiled, pure = _run(False, maze, follower, algorithm), _run(True, maze, follower, algorithm)
+    robot = str(ROOT / robot) if robot else ""
+    compiled = _run(False, maze, follower, algorithm, robot)
+    pure = _run(True, maze, follower, algorithm, robot)
     assert (compiled["build"], pure["build"]) == ("compiled", "python")
     a, b = compiled["report"], pure["report"]
     assert a.pop("generator").endswith("compiled controller)")
@@ -91,9 +105,11 @@ def test_a_source_newer_than_its_build_runs_instead(tmp_path: Path, monkeypatch)
     assert controller_build._SourceFirst().find_spec(name, None) is None
 
 
-# Class attributes the controller reads through its instances only (self.SKIP_M): in the
-# build an instance default, unreadable through the class. Any other must read the same.
-INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M")}
+# Class attributes the controller reads through its instances only (self.SKIP_M, a
+# phase's name): in the build an instance default, unreadable through the class. Any
+# other must read the same.
+PHASES = ("Follow", "Crossing", "ToCentre", "Stop", "BackUp", "Turn", "EndZone", "Reverse")
+INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M")} | {(f"{p}Phase", "name") for p in PHASES}
 
 
 def test_the_builds_classes_read_as_the_sources_do() -> None:
@@ -109,19 +125,29 @@ def test_the_builds_classes_read_as_the_sources_do() -> None:
         spec = importlib.util.spec_from_file_location("_source_of_" + name, _source(name))
         assert spec is not None and spec.loader is not None
         source = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(source)
+        sys.modules[spec.name] = source  # (a dataclass's annotations resolve through it)
+        try:
+            spec.loader.exec_module(source)
+        finally:
+            del sys.modules[spec.name]
         for cls_name, cls in vars(source).items():
             if not inspect.isclass(cls) or cls.__module__ != source.__name__:
                 continue
             for attr, value in vars(cls).items():
                 if attr.startswith("__") or callable(value) or isinstance(value, property):
                     continue
+                if isinstance(value, (types.MemberDescriptorType, classmethod, staticmethod)):
+                    continue  # a __slots__ entry, a method
                 if (cls_name, attr) in INSTANCE_DEFAULTS:
                     continue
+                if attr in getattr(cls, "__dataclass_fields__", {}):
+                    continue  # a dataclass field's default: an instance's, by construction
                 assert getattr(getattr(built, cls_name), attr) == value, (name, cls_name, attr)
+    from linefollow_sim.controller.mission.following import FollowPhase
     from linefollow_sim.controller.mission.motion import LineAxis
 
     assert LineAxis(0.1, 0.04).SKIP_M == 0.01
+    assert FollowPhase().name == "follow"
 
 
 def _source(name: str) -> Path:
