@@ -70,7 +70,7 @@ def test_this_install_runs_the_compiled_build() -> None:
         ("circuit.toml", "pid", "race", ""),
         ("contest/contest_19mm.toml", "pid", "follow", ""),
         # RC sensors (floats where an ADC gives ints) and a staggered array.
-        ("paper_fig2.toml", "paper", "mapping", "firmware/pololu_3pi_2040/robot.toml"),
+        ("paper_fig2.toml", "paper", "mapping", "robots/pololu-3pi-2040.toml"),
     ],
 )
 def test_the_compiled_and_the_source_controller_report_the_same(
