@@ -2,11 +2,15 @@
 
     python scripts/bundled_mazes.py [--robot FILE] [--followers pid,bangbang,paper]
                                     [--seeds 0,1,2] [--mazes corners,paper_fig2] [--workers 2]
+                                    [--set robot.motor.speed_mismatch=0.08 ...]
 
 Each run: the built-in firmware (mapping) with that follower and seed; it passes when it
 ends ok with the map correct, the plan optimal, the fast run at the goal and every map
 point within 5 cm (tests/regression/test_mapping_runs.py's checks, less the fast run's
-length). Prints each failure, then the count that passed per follower.
+length). ``--set KEY=VALUE`` (repeatable) changes one robot (``robot.*``) or firmware
+(``controller.*``) parameter for every run, as ``batch --set`` does with one value (the
+README's harsh settings: ``--set robot.motor.speed_mismatch=0.08 --set
+robot.ir.noise_counts=30``). Prints each failure, then the count that passed per follower.
 """
 
 from __future__ import annotations
@@ -18,21 +22,32 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _one(job: tuple[str, str, str, int]) -> tuple[str, str, int, bool, str]:
+Job = tuple[str, str, str, int, tuple[tuple[str, object], ...]]
+
+
+def _one(job: Job) -> tuple[str, str, int, bool, str]:
     from linefollow_sim.controller.mission import MissionParams
     from linefollow_sim.evaluation.report import build_report
     from linefollow_sim.robot.params import RobotParams, load_robot_params
     from linefollow_sim.sim.loop import simulate
     from linefollow_sim.spec import FirmwareSpec, RunSpec
+    from linefollow_sim.toml_params import replace_path
     from linefollow_sim.track import load_maze
 
-    robot_file, maze_name, follower, seed = job
+    robot_file, maze_name, follower, seed, sets = job
     robot = load_robot_params(robot_file) if robot_file else RobotParams()
+    mission = MissionParams(follower=follower)
+    for key, value in sets:
+        head, _, rest = key.partition(".")
+        if head == "robot":
+            robot = replace_path(robot, rest, value)
+        else:
+            mission = replace_path(mission, rest, value)
     maze = load_maze(ROOT / "mazes" / f"{maze_name}.toml")
     spec = RunSpec(
         maze,
         robot=robot,
-        firmware=FirmwareSpec("builtin", MissionParams(follower=follower)),
+        firmware=FirmwareSpec("builtin", mission),
         seed=seed,
     )
     report = build_report(simulate(spec))
@@ -51,6 +66,7 @@ def _one(job: tuple[str, str, str, int]) -> tuple[str, str, int, bool, str]:
 
 
 def main() -> None:
+    from linefollow_sim.batch import parse_value
     from linefollow_sim.track import load_maze
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -59,7 +75,20 @@ def main() -> None:
     ap.add_argument("--seeds", default="0,1,2")
     ap.add_argument("--mazes", default="", help="maze names (default: every bundled maze)")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="robot.* or controller.* parameter for every run (repeatable)",
+    )
     args = ap.parse_args()
+    sets = []
+    for item in args.set:
+        key, sep, value = item.partition("=")
+        if not sep or key.split(".")[0] not in ("robot", "controller") or "." not in key:
+            ap.error(f"--set {item!r}: expected robot.KEY=VALUE or controller.KEY=VALUE")
+        sets.append((key.strip(), parse_value(value)))
     names = (
         args.mazes.split(",")
         if args.mazes
@@ -67,7 +96,10 @@ def main() -> None:
     )
     followers = args.followers.split(",")
     jobs = [
-        (args.robot, m, f, int(s)) for m in names for f in followers for s in args.seeds.split(",")
+        (args.robot, m, f, int(s), tuple(sets))
+        for m in names
+        for f in followers
+        for s in args.seeds.split(",")
     ]
     passed = dict.fromkeys(followers, 0)
     runs = dict.fromkeys(followers, 0)

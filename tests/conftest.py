@@ -69,6 +69,17 @@ def exact_robot(**tables):
     return RobotParams(tolerance=zero, **tables)
 
 
+def ideal_robot(**tables):
+    """robots/ideal.toml: the default robot with an ideal drivetrain (no gearbox friction
+    or backlash, exact encoder edges, the slip-velocity tyre, no rolling resistance), the
+    default robot before issue 23. For tests about that ideal physics (each says why)."""
+    import dataclasses
+
+    from linefollow_sim.robot.params import load_robot_params
+
+    return dataclasses.replace(load_robot_params(ROOT / "robots" / "ideal.toml"), **tables)
+
+
 def nominal_truth(robot=None):
     """The true figures of an exact robot: its nominal ones."""
     import numpy as np

@@ -1,4 +1,9 @@
-"""Drivetrain imperfections: gearbox friction (a deadband) and gear backlash."""
+"""Drivetrain imperfections: gearbox friction (a deadband), gear backlash, uneven and
+jittery encoder edges, the slip-ratio tyre, rolling resistance; all on by default.
+
+Each effect is tested on the default robot; where a test isolates one effect (or
+amplifies it past a count's quantisation), it starts from robots/ideal.toml (every
+imperfection off) and says so."""
 
 from __future__ import annotations
 
@@ -12,7 +17,7 @@ from linefollow_sim.robot.params import MotorParams, RobotParams
 from linefollow_sim.robot.world import World, tick_core_available
 from linefollow_sim.track import load_maze
 from linefollow_sim.track.raster import rasterise
-from tests.conftest import MAZES
+from tests.conftest import MAZES, ideal_robot
 
 CORES = ["python"] + (["compiled"] if tick_core_available() else [])
 
@@ -32,19 +37,24 @@ def _world(robot: RobotParams, floor, core: str) -> World:
 
 @pytest.mark.parametrize("core", CORES)
 def test_below_the_friction_deadband_a_robot_at_rest_does_not_move(floor, core):
-    friction = 0.056 * MotorParams().stall_torque_nm  # the deadband: a duty of 0.056
-    robot = _robot(friction_torque_nm=friction)
+    """The default robot: gearbox friction 5.6 % of stall (and rolling resistance) hold
+    it still below a duty of about 0.06."""
+    robot = RobotParams()
+    assert robot.motor.friction_torque_nm / robot.motor.stall_torque_nm == pytest.approx(
+        0.056, abs=0.001
+    )
     still = _world(robot, floor, core)
+    at_rest = still.encoder_counts()  # uneven poles: the first edge may sit below 0
     still.set_duties(0.05, 0.05)
     still.advance(1000)
-    assert still.encoder_counts() == (0, 0)
+    assert still.encoder_counts() == at_rest
     assert still.pose()[1] == pytest.approx(0.0, abs=1e-9)
     moving = _world(robot, floor, core)
     moving.set_duties(0.08, 0.08)
     moving.advance(1000)
     assert min(moving.encoder_counts()) > 20 and moving.pose()[1] > 0.005
-    # Without the friction the same 0.05 drives.
-    free = _world(RobotParams(), floor, core)
+    # Without the friction (the ideal drivetrain) the same 0.05 drives.
+    free = _world(ideal_robot(), floor, core)
     free.set_duties(0.05, 0.05)
     free.advance(1000)
     assert min(free.encoder_counts()) > 20
@@ -67,13 +77,22 @@ def _braking_overrun_rad(robot: RobotParams, floor, core: str) -> float:
     return ground - 0.5 * ((l1 - l0) + (r1 - r0)) / per_rad
 
 
+def _with_backlash(robot: RobotParams, backlash_rad: float) -> RobotParams:
+    return replace(robot, motor=replace(robot.motor, backlash_rad=backlash_rad))
+
+
 @pytest.mark.parametrize("core", CORES)
-def test_backlash_is_a_dead_band_on_reversal_in_the_encoder_against_the_ground(floor, core):
+@pytest.mark.parametrize("base", ["default", "ideal"])
+def test_backlash_is_a_dead_band_on_reversal_in_the_encoder_against_the_ground(floor, core, base):
     """When the torque reverses (the motor brakes), the wheel rolls on through the play
-    while the motor's encoder does not: the ground gains the backlash on the encoder."""
-    backlash = math.radians(6.0)
-    overrun = _braking_overrun_rad(_robot(backlash_rad=backlash), floor, core)
-    exact = _braking_overrun_rad(RobotParams(), floor, core)
+    while the motor's encoder does not: the ground gains the backlash on the encoder.
+    On the default robot (2 degrees, every other imperfection on) against the same robot
+    without play; and 6 degrees on the ideal drivetrain, the effect alone and three
+    counts wide."""
+    robot = RobotParams() if base == "default" else _with_backlash(ideal_robot(), 0.105)
+    backlash = robot.motor.backlash_rad
+    overrun = _braking_overrun_rad(robot, floor, core)
+    exact = _braking_overrun_rad(_with_backlash(robot, 0.0), floor, core)
     assert abs(exact) < math.radians(2.0)  # a count, and the tyres' creep and skid
     assert overrun - exact == pytest.approx(backlash, abs=math.radians(1.5))
 
@@ -98,7 +117,7 @@ def test_uneven_poles_move_each_edge_of_a_motor_turn_by_its_own_fixed_fraction()
     from linefollow_sim.robot.encoders import Encoder
     from linefollow_sim.robot.params import EncoderParams
 
-    enc_params = EncoderParams(pole_spread_counts=0.15)
+    enc_params = EncoderParams(pole_spread_counts=0.15, edge_jitter_counts=0.0)  # poles alone
     poles = enc_params.draw_poles(np.random.default_rng(4))
     assert len(poles) == 12 and max(map(abs, poles)) <= 0.45 and len(set(poles)) == 12
     enc = Encoder(enc_params.counts_per_wheel_rev, poles)
@@ -107,7 +126,8 @@ def test_uneven_poles_move_each_edge_of_a_motor_turn_by_its_own_fixed_fraction()
         at = (n + poles[n % 12]) / enc.counts_per_rad
         assert enc.counts(at + 1e-9) == n and enc.counts(at - 1e-9) == n - 1
         assert even.counts(n / even.counts_per_rad + 1e-9) == n
-    assert EncoderParams().draw_poles(np.random.default_rng(4)) == ()  # nothing drawn
+    even_params = EncoderParams(pole_spread_counts=0.0, edge_jitter_counts=0.0)
+    assert even_params.draw_poles(np.random.default_rng(4)) == ()  # nothing drawn
 
 
 @pytest.mark.skipif(not tick_core_available(), reason="compiled tick core not built")
@@ -189,17 +209,32 @@ def test_both_cores_drive_a_slip_ratio_tyre_on_a_friction_ellipse_bit_for_bit(fl
     assert states["python"] == states["compiled"]
 
 
-def test_the_bundled_imperfect_robot_turns_every_imperfection_on_and_the_default_none():
-    from pathlib import Path
-
-    from linefollow_sim.robot.params import load_robot_params
-
-    robot = load_robot_params(Path(__file__).resolve().parent.parent / "robots" / "imperfect.toml")
-    assert robot.motor.friction_torque_nm > 0 and robot.motor.backlash_rad > 0
-    assert robot.encoder.pole_spread_counts > 0 and robot.wheel.tyre == "slip_ratio"
+def test_every_imperfection_is_on_by_default_and_the_bundled_ideal_robot_turns_them_off():
     default = RobotParams()
-    assert default.motor.friction_torque_nm == 0 == default.motor.backlash_rad
-    assert default.encoder.pole_spread_counts == 0 and default.wheel.tyre == "slip_velocity"
+    assert default.motor.friction_torque_nm > 0 and default.motor.backlash_rad > 0
+    assert default.encoder.pole_spread_counts > 0 and default.encoder.edge_jitter_counts > 0
+    assert default.wheel.tyre == "slip_ratio" and default.wheel.rolling_resistance > 0
+    ideal = ideal_robot()
+    assert ideal.motor.friction_torque_nm == 0 == ideal.motor.backlash_rad
+    assert ideal.encoder.pole_spread_counts == 0 == ideal.encoder.edge_jitter_counts
+    assert ideal.wheel.tyre == "slip_velocity" and ideal.wheel.rolling_resistance == 0
+    # Nothing else differs: the ideal robot is the default one with its drivetrain ideal.
+    m, e, w = default.motor, default.encoder, default.wheel
+    assert (
+        replace(
+            ideal,
+            motor=replace(
+                ideal.motor, friction_torque_nm=m.friction_torque_nm, backlash_rad=m.backlash_rad
+            ),
+            encoder=replace(
+                ideal.encoder,
+                pole_spread_counts=e.pole_spread_counts,
+                edge_jitter_counts=e.edge_jitter_counts,
+            ),
+            wheel=replace(ideal.wheel, tyre=w.tyre, rolling_resistance=w.rolling_resistance),
+        )
+        == default
+    )
 
 
 @pytest.mark.parametrize("core", CORES)
@@ -210,7 +245,9 @@ def test_rolling_resistance_slows_a_free_run_by_the_moment_it_costs(floor, core)
 
     crr = 0.02
     speeds = []
-    for robot in (RobotParams(), replace(RobotParams(), wheel=WheelParams(rolling_resistance=crr))):
+    base = RobotParams()  # every other imperfection on, the same in both runs
+    for c in (0.0, crr):
+        robot = replace(base, wheel=replace(WheelParams(), rolling_resistance=c))
         w = _world(replace(robot, motor=replace(robot.motor, speed_mismatch=0.0)), floor, core)
         w.set_duties(0.4, 0.4)
         w.advance(1500)
@@ -225,12 +262,15 @@ def test_rolling_resistance_slows_a_free_run_by_the_moment_it_costs(floor, core)
 def test_edge_jitter_displaces_every_crossing_on_its_own_not_once_a_turn():
     from linefollow_sim.robot.params import EncoderParams
 
-    jitter = EncoderParams(edge_jitter_counts=0.1).draw_poles(np.random.default_rng(2))
+    # Each alone (the defaults have both).
+    jitter_params = EncoderParams(edge_jitter_counts=0.1, pole_spread_counts=0.0)
+    jitter = jitter_params.draw_poles(np.random.default_rng(2))
     assert len(jitter) == 4092  # 341 motor turns of 12 edges, then it repeats
     assert float(np.std(jitter)) == pytest.approx(0.1, rel=0.1)
     turns = np.array(jitter).reshape(341, 12)
     assert float(np.std(turns[1:] - turns[:-1])) > 0.1  # not the same each turn
-    poles = EncoderParams(pole_spread_counts=0.1).draw_poles(np.random.default_rng(2))
+    poles_params = EncoderParams(pole_spread_counts=0.1, edge_jitter_counts=0.0)
+    poles = poles_params.draw_poles(np.random.default_rng(2))
     assert len(poles) == 12  # uneven poles alone: the same every turn
 
 
@@ -241,29 +281,38 @@ def test_a_held_wheel_draws_its_stall_current_times_the_duty(floor, core):
     friction = 0.056 * MotorParams().stall_torque_nm
     w = _world(_robot(friction_torque_nm=friction), floor, core)
     assert w.motor_currents_a(1.0, -1.0) == (0.67, -0.67)  # at rest: stall, either way
+    at_rest = w.encoder_counts()
     w.set_duties(0.05, 0.05)
     w.advance(500)
-    assert w.encoder_counts() == (0, 0)  # held
+    assert w.encoder_counts() == at_rest  # held
     assert w.motor_currents_a(0.05, 0.05) == pytest.approx((0.05 * 0.67, 0.05 * 0.67))
 
 
 @pytest.mark.parametrize("core", CORES)
 def test_at_free_speed_a_motor_draws_what_its_friction_costs(floor, core):
     """Free running on the flat (no caster drag): the motor's torque is its gearbox
-    friction, so its current is the no-load current, I_stall x friction / stall."""
+    friction and the tyre's rolling resistance, so its current is the no-load current,
+    I_stall x (friction + c_rr N r) / stall. The default robot."""
     from linefollow_sim.robot.params import ChassisParams
 
-    motor = replace(MotorParams(), friction_torque_nm=0.0018, speed_mismatch=0.0)
-    robot = replace(
-        RobotParams(), motor=motor, chassis=replace(ChassisParams(), caster_drag_n_per_mps=0.0)
-    )
+    base = RobotParams()
+    motor = replace(base.motor, speed_mismatch=0.0)
+    robot = replace(base, motor=motor, chassis=replace(base.chassis, caster_drag_n_per_mps=0.0))
     w = _world(robot, floor, core)
     w.set_duties(1.0, 1.0)
     w.advance(2000)
-    no_load = motor.stall_current_a * motor.friction_torque_nm / motor.stall_torque_nm
+    c = base.chassis
+    rolling = (
+        base.wheel.rolling_resistance
+        * c.mass_kg * 9.81 * c.wheel_load_fraction / 2
+        * base.nominal.wheel_diameter_m / 2
+    )  # fmt: skip
+    friction = motor.friction_torque_nm + rolling
+    no_load = motor.stall_current_a * friction / motor.stall_torque_nm
     left, right = w.motor_currents_a(1.0, 1.0)
     assert left == pytest.approx(no_load, rel=0.05) and right == pytest.approx(no_load, rel=0.05)
-    assert no_load == pytest.approx(0.037, abs=0.001)  # Pololu's MP 6V: ~40 mA free-run
+    # Pololu's MP 6V: ~40 mA free-run (the gearbox's friction alone: 37 mA)
+    assert no_load == pytest.approx(0.04, abs=0.003)
 
 
 def test_the_report_gives_each_motor_s_mean_and_peak_current():

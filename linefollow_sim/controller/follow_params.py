@@ -47,9 +47,14 @@ class BangBangParams(Params):
     # Tuple concatenation, not unpacking: MicroPython has no starred items in a display.
     FIELDS = CONDITIONAL_ROTATION + (
         # 0 pivots on the braked inner wheel (the paper's Fig. 5), but the sharper swing of
-        # the array then makes junctions misread (11 of 56 regression runs); 0.25 reads them.
+        # the array then makes junctions misread (11 of 56 regression runs); an inner wheel
+        # at a quarter of the outer's speed reads them. A gearmotor's speed grows with
+        # d - d0, d0 its deadband (gearbox friction over stall torque, 0.056 from Pololu's
+        # no-load / stall current, and the tyre's rolling resistance, 0.004: 0.06): a
+        # quarter of the duty (0.1) turned the inner wheel at 12 % of the outer's speed.
+        # A quarter of the speed: (d0 + 0.25 (0.4 - d0)) / 0.4 = 0.36.
         Param(
-            "inner_ratio", 0.25, "", "inner wheel duty during a rotation, relative", lo=0.0, hi=1.0
+            "inner_ratio", 0.36, "", "inner wheel duty during a rotation, relative", lo=0.0, hi=1.0
         ),
         RETRIGGER,
     )

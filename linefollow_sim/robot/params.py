@@ -146,8 +146,9 @@ class WheelParams(_Checked):
     grip_mu: float = _p(
         0.8, "", "tyre friction coefficient", 0.05, 3.0, "silicone tyre on melamine board"
     )
-    # Tyre force per m/s of slip velocity at the contact (longitudinal creep and lateral
-    # scrub), below the friction limit grip_mu * load. 20 N/(m/s) at 0.5 N load is a slip
+    # The slip-velocity tyre (tyre = "slip_velocity", robots/ideal.toml's): force per m/s of
+    # slip velocity at the contact (longitudinal creep and lateral scrub), below the
+    # friction limit grip_mu * load. 20 N/(m/s) at 0.5 N load is a slip
     # stiffness of about 20 per unit slip at 0.5 m/s, the usual order for small rubber tyres.
     longitudinal_stiffness_n_per_mps: float = _p(
         20.0, "N/(m/s)", "tyre force per m/s of longitudinal slip", 0.1, 1e4
@@ -155,11 +156,13 @@ class WheelParams(_Checked):
     lateral_stiffness_n_per_mps: float = _p(
         30.0, "N/(m/s)", "tyre force per m/s of sideways slip", 0.1, 1e4
     )
-    # The slip-ratio tyre (off by default): force per unit slip ratio (w r - u) / |u| and
-    # per rad of slip angle, which at 0.5 m/s equal the slip-velocity stiffnesses above.
+    # The slip-ratio tyre (the default): force per unit slip ratio (w r - u) / |u| and per
+    # rad of slip angle, which at 0.5 m/s equal the slip-velocity stiffnesses above (the
+    # slip-velocity tyre, robots/ideal.toml's, is the model before issue 23).
     tyre: str = _p(
-        "slip_velocity", "", "tyre model: force linear in slip velocity, or in slip ratio "
-        "and slip angle", choices=("slip_velocity", "slip_ratio"),
+        "slip_ratio", "", "tyre model: force linear in slip ratio and slip angle, or in slip "
+        "velocity", choices=("slip_velocity", "slip_ratio"),
+        source="a real tyre's force follows the slip ratio (brush model, small slip)",
     )  # fmt: skip
     slip_stiffness_n: float = _p(
         10.0, "N", "slip_ratio tyre: longitudinal force per unit slip ratio", 0.01, 1e4,
@@ -174,7 +177,7 @@ class WheelParams(_Checked):
         0.05, 10.0, "the 1 ms step's stability: 2 k dt / m below 1",
     )  # fmt: skip
     rolling_resistance: float = _p(
-        0.0, "", "rolling resistance coefficient: a moment c_rr x load x radius against the "
+        0.015, "", "rolling resistance coefficient: a moment c_rr x load x radius against the "
         "roll (0: none)", 0.0, 0.2, "silicone tyre on a smooth board: 0.01-0.02 (assumed)",
     )  # fmt: skip
     lateral_grip_mu: float = _p(
@@ -210,14 +213,14 @@ class MotorParams(_Checked):
     # Gearbox friction (brushes, gears): the torque a motor loses to it at the wheel. A DC
     # motor's no-load current is what its friction costs: tau_c = stall x I_no_load /
     # I_stall (Pololu's Micro Metal Gearmotors datasheet, LP 6V 100:1 row: 0.02 of
-    # 0.36 A, 5.6 %). 0 (off) by default: see docs/physics.md.
+    # 0.36 A, 5.6 %): 0.056 x 0.0324 N m. See docs/physics.md.
     friction_torque_nm: float = _p(
-        0.0, "N m", "gearbox friction at the wheel (Coulomb, with stiction): a deadband of "
+        0.0018, "N m", "gearbox friction at the wheel (Coulomb, with stiction): a deadband of "
         "friction / stall in duty", 0.0, 10.0,
         "0.056 x stall: Pololu micro metal gearmotor no-load / stall current",
     )  # fmt: skip
     backlash_rad: float = _p(
-        0.0, "rad", "gear backlash at the wheel: the dead angle between motor and wheel",
+        0.035, "rad", "gear backlash at the wheel: the dead angle between motor and wheel",
         0.0, 0.5, "30:1 micro metal gearmotor class: 1-3 degrees (assumed)",
     )  # fmt: skip
     # A DC motor's current is its torque over k_t: I = stall_current x (duty - w / w_nl)
@@ -263,12 +266,12 @@ class EncoderParams(_Checked):
     )
     gear_ratio: float = _p(29.86, "", "gearbox ratio", 1.0, 1e4, "30:1 gearmotor: 29.86:1")
     pole_spread_counts: float = _p(
-        0.0, "counts", "uneven magnet poles: each edge's displacement (std, fixed per robot)",
+        0.05, "counts", "uneven magnet poles: each edge's displacement (std, fixed per robot)",
         0.0, 0.2, "assumed; 0: even poles",
     )  # fmt: skip
 
     edge_jitter_counts: float = _p(
-        0.0, "counts", "edge timing jitter: each edge crossing displaced at random (std)",
+        0.05, "counts", "edge timing jitter: each edge crossing displaced at random (std)",
         0.0, 0.2, "assumed; 0: none",
     )  # fmt: skip
 
