@@ -2,10 +2,10 @@
 
 For each figure: the paper's Table I experiment (its three lengths, the paper's
 follower, ``--robots`` robots off the line each calibrated on its own, ``--trials``
-placements a length) with the figure at twice its default (a figure off by default: at
-the value docs/physics.md proposes, and at twice that), against the same experiment on
-the defaults. Prints a Markdown table of the mean absolute errors (%) of raw, the mean
-of eqs. (7)/(8) and odometry, and writes them as JSON with ``--json``.
+placements a length) with the figure at twice its default (the drivetrain imperfections,
+on by default: at 0 as well, each one off), against the same experiment on the defaults.
+Prints a Markdown table of the mean absolute errors (%) of raw, the mean of eqs. (7)/(8)
+and odometry, and writes them as JSON with ``--json``.
 
     python scripts/table_i_sensitivity.py [--robots 2] [--trials 8] [--json out.json]
 """
@@ -26,8 +26,8 @@ from linefollow_sim.robot.params import RobotParams
 ROWS = ("raw", "raw_creep", "eq_mean", "odometry")
 # (table, key, values to try); None: twice the default.
 FIGURES = (
-    ("wheel", "longitudinal_stiffness_n_per_mps", None),
-    ("wheel", "lateral_stiffness_n_per_mps", None),
+    ("wheel", "slip_stiffness_n", None),
+    ("wheel", "cornering_stiffness_n_per_rad", None),
     ("chassis", "caster_drag_n_per_mps", None),
     ("motor", "speed_mismatch", None),
     ("tolerance", "wheel_diameter_sd", None),
@@ -35,17 +35,16 @@ FIGURES = (
     ("ir", "noise_counts", None),
     ("ir", "gain_spread", None),
     ("ir", "footprint_sigma_m", None),
-    ("motor", "friction_torque_nm", (0.0018, 0.0036)),
-    ("motor", "backlash_rad", (0.035, 0.07)),
-    ("encoder", "pole_spread_counts", (0.05, 0.1)),
-    ("wheel", "slip_stiffness_n", (10.0, 20.0)),  # with wheel.tyre = "slip_ratio"
-    ("wheel", "rolling_resistance", (0.015, 0.03)),
+    ("motor", "friction_torque_nm", (0.0, 0.0036)),
+    ("motor", "backlash_rad", (0.0, 0.07)),
+    ("encoder", "pole_spread_counts", (0.0, 0.1)),
+    ("encoder", "edge_jitter_counts", (0.0, 0.1)),
+    ("wheel", "rolling_resistance", (0.0, 0.03)),
 )
 
 
 def with_value(robot: RobotParams, table: str, key: str, value: float) -> RobotParams:
-    extra = {"tyre": "slip_ratio"} if key == "slip_stiffness_n" else {}
-    part = dataclasses.replace(getattr(robot, table), **{key: value}, **extra)
+    part = dataclasses.replace(getattr(robot, table), **{key: value})
     return dataclasses.replace(robot, **{table: part})
 
 

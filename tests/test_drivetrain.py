@@ -293,7 +293,6 @@ def test_at_free_speed_a_motor_draws_what_its_friction_costs(floor, core):
     """Free running on the flat (no caster drag): the motor's torque is its gearbox
     friction and the tyre's rolling resistance, so its current is the no-load current,
     I_stall x (friction + c_rr N r) / stall. The default robot."""
-    from linefollow_sim.robot.params import ChassisParams
 
     base = RobotParams()
     motor = replace(base.motor, speed_mismatch=0.0)

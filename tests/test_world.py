@@ -79,8 +79,14 @@ def test_speed_follows_the_motor_line(floor):
         params.motor.no_load_speed_rpm * 2 * math.pi / 60 * params.nominal.wheel_diameter_m / 2
     )
     speed = math.hypot(vx, vy)
-    # Under the small caster drag the robot runs just below the no-load speed at this duty.
-    assert 0.95 * 0.6 * no_load < speed < 0.6 * no_load
+    # The gearbox's friction and the tyres' rolling resistance take a deadband d0 off the
+    # duty (the default robot's: friction / stall + c_rr N r / stall, about 0.06) ...
+    c, w, m = params.chassis, params.wheel, params.motor
+    rolling = w.rolling_resistance * c.mass_kg * 9.81 * c.wheel_load_fraction / 2
+    d0 = (m.friction_torque_nm + rolling * params.nominal.wheel_diameter_m / 2) / m.stall_torque_nm
+    assert 0.05 < d0 < 0.07
+    # ... and under the small caster drag the robot runs just below that line's speed.
+    assert 0.95 * (0.6 - d0) * no_load < speed < (0.6 - d0) * no_load
 
 
 def test_wheel_spin_becomes_encoder_error(floor):
