@@ -167,9 +167,10 @@ def test_the_race_modules_learn_from_the_firmware_side_only():
                 assert name == "array" or name.startswith("linefollow_sim.controller")
 
 
-def run_race(tmp_path: Path, track: Path, name: str, settings: str = "") -> dict:
+def run_race(tmp_path: Path, track: Path, name: str, settings: str = "", robot: str = "") -> dict:
     out = tmp_path / name
     args = ["run", str(track), "--algorithm", "race", "--no-png", "--out", str(out)]
+    args += ["--robot", robot] if robot else []
     if settings:
         params = tmp_path / f"{name}.toml"
         params.write_text(settings)
@@ -192,9 +193,13 @@ def test_the_profile_beats_the_best_fixed_duty_on_a_tight_circuit(tmp_path):
 def test_a_lost_line_on_a_profiled_lap_slows_the_profile_there(tmp_path):
     """Told its tyres hold three times what they do, the firmware plans 8 cm corners at
     top speed, loses the line in them, backs up the way it came (undoing the turn it made
-    meanwhile), rejoins it, plans those stretches slower and finishes."""
+    meanwhile), rejoins it, plans those stretches slower and finishes. On the ideal
+    drivetrain (robots/ideal.toml): the default robot's gearbox friction takes 6 % off its
+    top speed, and at that speed it holds tight's corners (no line lost to recover)."""
     track = MAZES / "circuits" / "tight.toml"
-    report = run_race(tmp_path, track, "greedy", "race_grip_mps2 = 20.0\nrace_corner_share = 1.0\n")
+    ideal = str(MAZES.parent / "robots" / "ideal.toml")
+    greedy = "race_grip_mps2 = 20.0\nrace_corner_share = 1.0\n"
+    report = run_race(tmp_path, track, "greedy", greedy, robot=ideal)
     fw = report["firmware"]["race"]
     assert report["status"] == "ok" and report["race"]["laps_done"] == 3
     assert fw["mode"] == "profile" and fw["recoveries"] >= 1
@@ -208,7 +213,9 @@ def test_a_lap_longer_than_the_firmware_records_falls_back_to_the_fixed_duty(tmp
     assert report["status"] == "ok" and fw["mode"] == "fixed"
     assert "race_course_max_m" in fw["why"]
     laps = report["race"]["lap_times_s"]
-    assert max(laps) - min(laps) < 0.5  # the fixed follower from the first lap on
+    # The fixed follower from the first lap on: the first lap only adds the start from
+    # rest (a learning lap at race_learn_duty takes nearly twice a race lap).
+    assert max(laps) < 1.25 * min(laps)
 
 
 @pytest.mark.skipif(shutil.which("node") is None, reason="node is not installed")

@@ -6,10 +6,12 @@ tape across it; straight on over a crossing, where the tape is wider than a line
 curvature taken over a few centimetres, and the fastest speed profile a point mass with
 the robot's figures can drive on it (:func:`limit_lap`):
 
-- top speed ``v_top``: the slower motor's no-load speed at the wheel, times its radius;
+- top speed ``v_top``: the slower motor's no-load speed at the wheel, times its radius,
+  less what its gearbox friction and the tyre's rolling resistance cost;
 - lateral acceleration at most ``mu g f`` (the grip of the driven wheels, which carry the
   share ``f`` of the weight), so ``v <= sqrt(mu g f / |k|)`` in a curve of curvature k;
-- forward acceleration at most the motors' (stall force falling linearly to zero at
+- forward acceleration at most the motors' (stall force, less the friction, falling
+  linearly to zero at
   ``v_top``, a DC motor's line, moving the chassis and spinning up the wheels' inertia)
   and at most the grip; braking at most the grip.
 
@@ -116,11 +118,20 @@ def curvatures(pts: Any) -> tuple[np.ndarray, np.ndarray]:
 
 
 def robot_limits(robot: RobotParams) -> dict[str, float]:
-    """The point mass's figures from the robot file (nominal wheels, the slower motor)."""
+    """The point mass's figures from the robot file (nominal wheels, the slower motor).
+
+    Each motor's torque at the wheel, ``stall (1 - w / w_nl) - tau_f``, less ``tau_f``: the
+    gearbox's friction and the tyre's rolling resistance (``c_rr`` x the wheel's load x
+    r), so the top speed is ``w_nl r (1 - tau_f / stall)`` and the force at standstill
+    ``2 (stall - tau_f) / r``, falling linearly to 0 there."""
     r = robot.nominal.wheel_diameter_m / 2
-    v_top = min(robot.motor.no_load_speeds_radps()) * r
+    wheel_load_n = robot.chassis.mass_kg * GRAVITY_MPS2 * robot.chassis.wheel_load_fraction / 2
+    tau_f = robot.motor.friction_torque_nm + robot.wheel.rolling_resistance * wheel_load_n * r
+    # (a motor whose friction holds it still: a crawl, not a division by zero)
+    left = max(1e-6, 1 - tau_f / robot.motor.stall_torque_nm)
+    v_top = min(robot.motor.no_load_speeds_radps()) * r * left
     grip = robot.wheel.grip_mu * GRAVITY_MPS2 * robot.chassis.wheel_load_fraction
-    motor_force = 2 * robot.motor.stall_torque_nm / r
+    motor_force = 2 * max(0.0, robot.motor.stall_torque_nm - tau_f) / r
     # The motors also spin up the wheels (and gearboxes): 2 I / r^2 more mass to move.
     mass = robot.chassis.mass_kg + 2 * robot.wheel.inertia_kgm2 / r**2
     return {
