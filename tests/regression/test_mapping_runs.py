@@ -110,14 +110,9 @@ def test_mazes_at_the_shortest_edge_map_correctly_and_straight_segments_are_unbi
 
 # The 3pi+ file: its five RC sensors on the board's staggered layout. Measured over seeds
 # 0-2 (`python scripts/bundled_mazes.py --robot firmware/pololu_3pi_2040/robot.toml`):
-# 95 of 99 runs pass; the 12 cm grid fails one seed with each follower (seed 1 with
-# bang-bang, left out here) and tree_deep one of three with bang-bang (seed 0).
-THREEPI_CASES = [
-    (m, f)
-    for m in ALL_MAZES
-    for f in ("pid", "bangbang", "paper")
-    if (m, f) != ("grid_12cm", "bangbang")
-]
+# 99 of 99 runs pass on the default drivetrain (every imperfection on; on the ideal one,
+# before, 95: the 12 cm grid failed one seed with each follower, seed 1 with bang-bang).
+THREEPI_CASES = [(m, f) for m in ALL_MAZES for f in ("pid", "bangbang", "paper")]
 
 
 @pytest.mark.parametrize(("maze_name", "follower"), THREEPI_CASES)
