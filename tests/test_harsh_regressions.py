@@ -78,3 +78,22 @@ def test_comb_12cm_paper_seed_11_harsh_maps_the_maze():
     report = build_report(simulate(spec))
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"]
+
+
+@pytest.mark.parametrize("seed", [6, 7])
+def test_a_sagging_battery_does_not_stall_the_blind_turn(seed):
+    # The blind turn out of the end zone slowed to a fixed 0.06 duty over its last
+    # degrees: with the gearbox's friction on (a 0.056 deadband) and the battery 16 %
+    # down, the wheels stood still and the run ended stuck. The turn now raises its
+    # slowest duty while the encoders stand still, as the calibration sweep does.
+    from linefollow_sim.track.formats import maze_from_mapping
+    from linefollow_sim.track.generate import generate_mapping
+
+    maze = maze_from_mapping(generate_mapping(5, 5, 0.25, seed), f"generated-{seed}.toml")
+    robot = RobotParams()
+    robot = dataclasses.replace(
+        robot, motor=dataclasses.replace(robot.motor, battery_sag_per_min=0.4)
+    )
+    report = build_report(simulate(RunSpec(maze, robot=robot, seed=0)))
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"]

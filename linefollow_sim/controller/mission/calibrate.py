@@ -37,9 +37,10 @@ class CalibratePhase:
         d = d if err > 0 else -d
         return Command(-d, d)
 
-    def _unstick(self, m, duty: float) -> None:
+    def unstick(self, m, duty: float) -> None:
         """Commanded to turn, the encoders unmoved for STILL_TICKS: the duty is inside
-        the motors' deadband (gearbox friction); raise the slowest duty a step."""
+        the motors' deadband (gearbox friction); raise the slowest duty a step, up to
+        ``duty``. The turns call it too: a battery running down widens the deadband."""
         rad = m.odo.rotation_rad
         self._still = self._still + 1 if rad == self._last_rad else 0
         self._last_rad = rad
@@ -52,7 +53,7 @@ class CalibratePhase:
         while self._targets:
             cmd = self._rotate_towards(m, self._targets[0], m.p.calibrate_duty)
             if cmd is not None:
-                self._unstick(m, m.p.calibrate_duty)
+                self.unstick(m, m.p.calibrate_duty)
                 return cmd
             self._targets.pop(0)
         if abs(m.speed.mps) > m.p.stopped_mps:

@@ -150,7 +150,11 @@ class TurnPhase(Phase):
                 self.blind = False
                 m.go("stop")
                 return STOP
-            duty = min(duty, max(0.06, 0.5 * left))
+            # Never below the slowest duty seen to turn the wheels (the calibration sweep's,
+            # raised while they stand still): a gearbox's friction holds them under it, and
+            # more as the battery runs down (a fixed 0.06 stalled a sagging robot here).
+            duty = min(duty, max(m.calibrating.min_duty, 0.5 * left))
+            m.calibrating.unstick(m, m.p.turn_duty)
         elif turned >= self.min_rad:
             middle = edge_run_middle(mask, m.g.sensor_count, self.direction > 0)
             # How far (sensors) the run on the side turned towards lies past the centre.
