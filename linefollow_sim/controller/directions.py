@@ -19,17 +19,37 @@ def length(dx: float, dy: float) -> float:
     return math.sqrt(dx * dx + dy * dy)
 
 
-def relative_turn(heading: int, new_heading: int) -> str:
-    """The turn from absolute direction ``heading`` to ``new_heading``."""
-    return _RELATIVE_TURN[(new_heading - heading) % 4]
+def relative_turn(heading: float, new_heading: float) -> str:
+    """The turn from absolute direction ``heading`` to ``new_heading`` (Directions at any
+    angle, Section III's numbers with every angle between: an angle token off the axes,
+    see :mod:`linefollow_sim.controller.way_angles`)."""
+    if type(heading) is int and type(new_heading) is int:
+        return _RELATIVE_TURN[(new_heading - heading) % 4]
+    from linefollow_sim.controller.way_angles import relative_name
+
+    return relative_name(heading, new_heading)
 
 
-def absolute(heading: int, way: str) -> int:
-    """The absolute direction (1..4) of a relative way for a robot heading ``heading``."""
-    return (heading - 1 + _TO_ABSOLUTE[way]) % 4 + 1
+def absolute(heading: float, way: str) -> float:
+    """The absolute direction (1..4, or any value between for ways at other angles) of a
+    relative way for a robot heading ``heading``."""
+    if type(heading) is int and way in _TO_ABSOLUTE:
+        return (heading - 1 + _TO_ABSOLUTE[way]) % 4 + 1
+    from linefollow_sim.controller.way_angles import absolute_value
+
+    return absolute_value(heading, way)
 
 
-def opposite(direction: int) -> int:
+def unit(direction: float) -> tuple:
+    """The unit vector (east, north) of a Direction: the axes' exact, else cos and sin."""
+    u = UNIT.get(direction)
+    if u is not None:
+        return u
+    angle = (direction - 1) * (math.pi / 2)
+    return math.cos(angle), math.sin(angle)
+
+
+def opposite(direction: float) -> float:
     return (direction + 1) % 4 + 1
 
 

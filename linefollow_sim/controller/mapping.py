@@ -23,7 +23,7 @@ off the Point array: consecutive entries are adjacent points (Section IV).
 
 import math
 
-from linefollow_sim.controller.directions import UNIT, absolute, length, opposite, relative_turn
+from linefollow_sim.controller.directions import absolute, length, opposite, relative_turn, unit
 from linefollow_sim.controller.navigation import Arrival, Navigator
 from linefollow_sim.controller.params import Param, Params
 from linefollow_sim.controller.planning import (
@@ -168,6 +168,7 @@ class MappingNavigator(Navigator):
         self.returning = False
         self.ready_for_fast_run = False  # drove back to the start: the mission starts the run
         self._model = TimeModel()
+        self._now: frozenset = frozenset()  # the ways seen at the point deciding now
 
     # -- arrays ------------------------------------------------------------------------
     @property
@@ -226,10 +227,19 @@ class MappingNavigator(Navigator):
                 continue
             d = length(x - coord[0], y - coord[1])
             agrees = outs is not None and self.ways[n] == outs
+            if not agrees and outs is not None and type(self.direction) is not int:
+                from linefollow_sim.controller.way_angles import same_ways
+
+                agrees = same_ways(self.ways[n], outs)
             if outs is not None and p.topology:
                 if not agrees:
                     continue  # a different kind of point cannot be this one
-                if self.neighbour.get((n, arrival_side), prev) != prev:
+                side = arrival_side
+                if type(side) is not int:
+                    from linefollow_sim.controller.way_angles import canonical
+
+                    side = canonical(self.ways[n], side)
+                if self.neighbour.get((n, side), prev) != prev:
                     continue  # that side of it leads somewhere else already
             reach = wide if agrees else tol
             if d < reach and d < best_d:
@@ -286,7 +296,7 @@ class MappingNavigator(Navigator):
         chord = math.sqrt(at.seg_dx_m * at.seg_dx_m + at.seg_dy_m * at.seg_dy_m)
         angle = math.atan2(at.seg_dy_m, at.seg_dx_m) - frame
         vx, vy = chord * math.cos(angle), chord * math.sin(angle)
-        ux, uy = UNIT[self.direction]
+        ux, uy = unit(self.direction)
         side = ux * vy - uy * vx  # to the left of the direction the segment left in
         if abs(side) <= max(SIDE_STEP_M, SIDE_STEP_SHARE * at.segment_m):
             return None
@@ -349,7 +359,7 @@ class MappingNavigator(Navigator):
 
     def _arrive(self, ways: frozenset, at: Arrival) -> int:
         prev = self.point[-1]
-        dx, dy = UNIT[self.direction]
+        dx, dy = unit(self.direction)
         px, py = self.coordinate[prev]
         curve = self._curve(at)
         leave = self.direction  # the direction the segment left prev in
@@ -395,6 +405,12 @@ class MappingNavigator(Navigator):
             self.driven.append(set())
         if at.goal:
             self.goal = n
+        if type(self.direction) is not int:
+            # Arrived along the way the point's own reading gave (ways at other angles
+            # are read a degree or two differently each time: matched within a tolerance).
+            from linefollow_sim.controller.way_angles import canonical
+
+            self.direction = opposite(canonical(self.ways[n], opposite(self.direction)))
         self.point.append(n)
         self.driven[prev].add(leave)
         self.driven[n].add(opposite(self.direction))
@@ -438,7 +454,7 @@ class MappingNavigator(Navigator):
                 continue
             lengths = self.edges[(a, b)]
             d = self.leaving[(a, b)]
-            ux, uy = UNIT[d]
+            ux, uy = unit(d)
             mean = sum(lengths) / len(lengths)
             vectors[b].append((a, mean * ux, mean * uy, 1.0))  # p_b = p_a + v, weight 1
             vectors[a].append((b, -mean * ux, -mean * uy, 1.0))
@@ -460,15 +476,23 @@ class MappingNavigator(Navigator):
                 break
         self.coordinate = [(x, y) for x, y in coords]
 
-    def _leave(self, n: int, direction: int) -> str:
+    def _leave(self, n: int, direction: float) -> str:
         way = relative_turn(self.direction, direction)
-        self._quarters += QUARTERS[(direction - self.direction) % 4]
+        if type(direction) is int and type(self.direction) is int:
+            self._quarters += QUARTERS[(direction - self.direction) % 4]
+        else:
+            from linefollow_sim.controller.way_angles import nearest_way, turn_between
+
+            self._quarters += turn_between(self.direction, direction) / QUARTER
+            # The way as the robot reads it now (a degree or two off the map's).
+            way = nearest_way(way, self._now) or way
         self.direction = direction
         return way
 
     def choose(self, ways: frozenset, at: Arrival) -> str:
         if isinstance(at.time_model, TimeModel):
             self._model = at.time_model
+        self._now = ways
         if self._plan is not None:
             return self._follow_plan(ways, at)
         n = self._arrive(ways, at)
@@ -554,6 +578,10 @@ class MappingNavigator(Navigator):
         # Arrived along the edge from the plan's last point (a curve ends turned).
         self.direction = opposite(self.leaving[(n, plan[i - 1])])
         way = relative_turn(self.direction, self.leaving[(n, target)])
+        if way not in ways and type(self.direction) is not int:
+            from linefollow_sim.controller.way_angles import nearest_way
+
+            way = nearest_way(way, ways) or way
         if way not in ways:
             self.failure = LOST
             self.failure_reason = (

@@ -53,7 +53,16 @@ class TimeModel:
             self.turn_s[turn] = mean
 
     def turn_cost_s(self, turn: str) -> float:
-        return self.pass_s if turn == STRAIGHT else self.turn_s[turn]
+        if turn == STRAIGHT:
+            return self.pass_s
+        cost = self.turn_s.get(turn)
+        if cost is not None:
+            return cost
+        # A turn at another angle, not measured as such: charged by its angle.
+        from linefollow_sim.controller.way_angles import angled_turn_cost_s, way_angle
+
+        side = self.turn_s[LEFT] if way_angle(turn) > 0 else self.turn_s[RIGHT]
+        return angled_turn_cost_s(turn, side, self.turn_s[BACK])
 
     def as_dict(self) -> dict:
         samples = {}

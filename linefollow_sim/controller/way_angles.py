@@ -171,3 +171,120 @@ def same_direction(a: float, b: float, tolerance_rad: float) -> bool:
     """Whether two Direction values are one way (within ``tolerance_rad``, mod a turn):
     the map's match of a way seen again, at any angle."""
     return abs(turn_between(a, b)) <= tolerance_rad
+
+
+# A way out at an angle other than a right angle travels as a string, as the right-angle
+# ways do ("left", "straight", "right"): its angle in whole degrees, left positive, signed
+# ("+45", "-30"); the navigator's contract and the reports keep their types.
+def angle_way(angle_rad: float) -> str:
+    """The way token of a way out ``angle_rad`` (rad, left positive) off straight on."""
+    deg = int(math.floor(math.degrees(angle_rad) + 0.5))
+    return ("+" if deg >= 0 else "-") + str(abs(deg))
+
+
+def way_angle(way: str) -> float:
+    """The angle (rad, left positive, in (-pi, pi]) of a way: an angle token or one of
+    "straight" 0, "left" pi/2, "right" -pi/2, "back" pi."""
+    if way == "straight":
+        return 0.0
+    if way == "left":
+        return QUARTER
+    if way == "right":
+        return -QUARTER
+    if way == "back":
+        return math.pi
+    return math.radians(int(way))
+
+
+def is_angle_way(way: str) -> bool:
+    """Whether ``way`` is an angle token (not one of the right-angle ways)."""
+    return way[:1] in ("+", "-")
+
+
+def absolute_value(direction: float, way: str) -> float:
+    """The Direction of a relative way (an angle token or a right-angle way) for a robot
+    heading along Direction ``direction`` (an axis gives exactly 1, 2, 3 or 4)."""
+    v = direction_value(value_angle(direction) + way_angle(way))
+    r = math.floor(v + 0.5)
+    if abs(v - r) < 1e-9:  # on an axis: the paper's integer
+        return int(r) if r < 5 else 1
+    return v
+
+
+def relative_name(direction: float, new_direction: float) -> str:
+    """The relative way from Direction ``direction`` to ``new_direction``: a right-angle
+    way when the turn is a multiple of a quarter, else its angle token."""
+    turn = turn_between(direction, new_direction)
+    q = math.floor(turn / QUARTER + 0.5)
+    if abs(turn - q * QUARTER) < 1e-9:
+        return ("straight", "left", "back", "right")[int(q) % 4]
+    return angle_way(turn)
+
+
+# The map matches a way at another angle than a right angle within this: under half the
+# least angle between two ways of a point (33.1 degrees for 1.9 cm tape, the format's).
+WAY_TOLERANCE_RAD = math.radians(15.0)
+
+
+def nearest_way(way: str, ways: frozenset, tolerance_rad: float = WAY_TOLERANCE_RAD) -> str | None:
+    """The way of ``ways`` nearest in angle to ``way`` within ``tolerance_rad`` (None:
+    none is): a way read again a degree or two off the map's."""
+    if way in ways:
+        return way
+    target = way_angle(way)
+    best = None
+    best_d = tolerance_rad
+    for w in ways:
+        d = abs(math.atan2(math.sin(way_angle(w) - target), math.cos(way_angle(w) - target)))
+        if d <= best_d:
+            best, best_d = w, d
+    return best
+
+
+def angled_turn_cost_s(turn: str, side_s: float, back_s: float) -> float:
+    """A turn's cost at any angle (s): a quarter turn's ``side_s`` scaled by the angle up
+    to a quarter, then towards turning round's ``back_s`` (the turn in place is most of
+    it: its time grows with the angle)."""
+    a = abs(way_angle(turn))
+    if a <= QUARTER:
+        return side_s * a / QUARTER
+    return side_s + (back_s - side_s) * (a - QUARTER) / QUARTER
+
+
+# A turn to an angle takes the line under the centre once the encoders' turn is within
+# this of the way's angle (the ways at a point lie at least 33 degrees apart: the line
+# taken is the nearest to the target).
+ANGLE_TOLERANCE_RAD = math.radians(15.0)
+
+
+def turn_window(way: str) -> tuple[int, float, float]:
+    """(direction +1 left / -1 right, least turn, most turn) in rad for a turn to the
+    angle token ``way``: the line is taken between them."""
+    target = way_angle(way)
+    a = abs(target)
+    return (1 if target > 0 else -1), max(0.0, a - ANGLE_TOLERANCE_RAD), a + ANGLE_TOLERANCE_RAD
+
+
+def turned_by(way: str, along_m: float, side_m: float) -> tuple[float, float]:
+    """Where a point lies after a turn by the angle token ``way`` (as
+    ``turning.turned_offsets``): (ahead, to the left) of the axle, for a point that lay
+    ``along_m`` ahead of it, on a line the axle was ``side_m`` to the left of: the point
+    (along, -side) rotated by the turn."""
+    theta = way_angle(way)
+    c, sn = math.cos(theta), math.sin(theta)
+    return along_m * c - side_m * sn, -along_m * sn - side_m * c
+
+
+def canonical(ways: set, direction: float, tolerance_rad: float = WAY_TOLERANCE_RAD) -> float:
+    """The value of ``ways`` within ``tolerance_rad`` of ``direction``, else itself."""
+    for w in ways:
+        if same_direction(w, direction, tolerance_rad):
+            return w
+    return direction
+
+
+def same_ways(a: set, b: set, tolerance_rad: float = WAY_TOLERANCE_RAD) -> bool:
+    """Whether two sets of Directions agree one for one within ``tolerance_rad``."""
+    if len(a) != len(b):
+        return False
+    return all(any(same_direction(w, v, tolerance_rad) for v in b) for w in a)

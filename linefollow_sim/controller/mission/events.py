@@ -55,7 +55,7 @@ class JunctionEvent:
         """goal, or dead_end, corner, t, cross from the number of ways out."""
         if self.goal:
             return "goal"
-        return KINDS[len(self.ways)]
+        return KINDS[min(len(self.ways), len(KINDS) - 1)]
 
     def as_dict(self) -> dict:
         return {
@@ -69,6 +69,15 @@ class JunctionEvent:
             "ahead_m": self.ahead_m,
             "goal": self.goal,
         }
+
+
+def listed(ways: frozenset) -> tuple:
+    """The ways in the events' order: the right-angle ways (left, straight, right), then
+    any angle tokens (``mission/angled.py``), from the left round to the right."""
+    out = tuple(w for w in WAYS if w in ways)
+    if len(out) < len(ways):
+        out += tuple(sorted((w for w in ways if w not in WAYS), key=int, reverse=True))
+    return out
 
 
 def decide(
@@ -115,7 +124,7 @@ def decide(
                 x,
                 y,
                 odo.heading_rad,
-                tuple(w for w in WAYS if w in ways),
+                listed(ways),
                 choice,
                 m.stage,
                 ahead_m,

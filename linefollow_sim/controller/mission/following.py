@@ -15,6 +15,7 @@
 import math
 
 from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.line_sensor import one_dark_run
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, RUNNING
@@ -22,6 +23,8 @@ from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, RUNNING
 # A weak branch reading counts only if it began with the robot heading along the line (a
 # follower swinging 10 degrees off it on a bend sees a line as steeply as a branch).
 WEAK_HEADING_RAD = math.radians(5.0)
+HISTORY = 48  # the mask's last changes kept while following
+ANGLED_AFTER_M = 0.05  # no angled junction read this soon after a turn (the line left)
 
 
 class FollowPhase(Phase):
@@ -37,6 +40,12 @@ class FollowPhase(Phase):
         self.search_dir = 1
         self.seen_ticks = 0  # readings in a row with the line seen
         self.gap_before: float | None = None  # the gap the last reading broke, if any
+        # The mask's changes while following, (where, mask), the last HISTORY of them: what
+        # an angled junction's reading begins with (``mission/angled.py``).
+        self.history: list = []
+        self.last_mask = 0
+        self.split_s: float | None = None  # where the mask last became two dark runs or more
+        self.angled = None  # the angled crossing phase, made when first needed
 
     def reset(self) -> None:
         self.gap_start = None
@@ -45,9 +54,17 @@ class FollowPhase(Phase):
         self.weak_s = None
         self.last_offset = 0.0
         self.search_rad = None
+        self.history = []
+        self.split_s = None
 
     def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
-        if s >= m.ignore_until:
+        if s < m.ignore_until:
+            if self.history:
+                self.history = []
+                self.split_s = None
+        else:
+            if mask != self.last_mask:
+                self.changed(m, mask)
             left, right = mask & m.left_group, mask & m.right_group
             begin_s = None
             after = False  # begun after the fact, from a weak reading now over
@@ -70,6 +87,12 @@ class FollowPhase(Phase):
                     begin_s = self.weak_s
                     after = True
                 self.weak_s = None
+            elif self.split_s is not None and s >= m.ignore_until + ANGLED_AFTER_M:
+                from linefollow_sim.controller.mission.angled import begin_if_split
+
+                cmd = begin_if_split(m, self, t, s, mask, offset)
+                if cmd is not None:
+                    return cmd
             if begin_s is not None:
                 m.crossing.begin(m, t, s, begin_s)
                 if after:  # with the ways the weak reading showed
@@ -127,6 +150,19 @@ class FollowPhase(Phase):
         m.axis.add(s, odo.rotation_rad, offset, odo.x_m, odo.y_m)
         left, right = m.follower.command(offset, t, m.odo)
         return Command(left, right)
+
+    def changed(self, m, mask: int) -> None:  # noqa: ANN001 - Mission
+        """Keep the mask's change (and whether it shows two dark runs or more)."""
+        self.last_mask = mask
+        history = self.history
+        history.append((m.edge_s, mask))
+        if len(history) > HISTORY:
+            history.pop(0)
+        if mask and not one_dark_run(mask):
+            if self.split_s is None:
+                self.split_s = m.edge_s
+        else:
+            self.split_s = None
 
     def dead_end(self, m, s: float, lost_s: float) -> tuple:
         """(ahead_m, axle_side_m): the dead end's point from the axle now, along the

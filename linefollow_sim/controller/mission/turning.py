@@ -25,7 +25,7 @@ import math
 from linefollow_sim.controller.contract import STOP, Command
 from linefollow_sim.controller.line_sensor import edge_run_middle, one_dark_run
 from linefollow_sim.controller.mission.phase import Phase
-from linefollow_sim.controller.vocab import BACK, EXPLORE, LEFT, RETURN
+from linefollow_sim.controller.vocab import BACK, EXPLORE, LEFT, RETURN, RIGHT
 
 
 def turned_offsets(way: str, along_m: float, side_m: float) -> tuple:
@@ -37,7 +37,11 @@ def turned_offsets(way: str, along_m: float, side_m: float) -> tuple:
         return -side_m, -along_m
     if way == BACK:
         return -along_m, side_m
-    return side_m, along_m
+    if way == RIGHT or way[:1] not in ("+", "-"):
+        return side_m, along_m
+    from linefollow_sim.controller.way_angles import turned_by
+
+    return turned_by(way, along_m, side_m)
 
 
 class StopPhase(Phase):
@@ -130,6 +134,12 @@ class TurnPhase(Phase):
         back = way == BACK
         self.min_rad = m.p.min_back_rad if back else m.min_turn_rad
         self.max_rad = m.p.max_back_rad if back else m.p.max_turn_rad
+        if way[:1] in ("+", "-"):
+            # To a target angle: the line under the centre, the encoders' turn within a
+            # tolerance of the way's angle (way_angles.turn_window).
+            from linefollow_sim.controller.way_angles import turn_window
+
+            self.direction, self.min_rad, self.max_rad = turn_window(way)
         self.aim_rad = None
         self.was_blind = self.blind
 

@@ -1,0 +1,184 @@
+"""Phase ``angled``: read a junction whose ways leave at angles other than right angles.
+
+Beyond the paper (its junctions are right angles). A way leaving the line at 45 degrees
+does not darken a whole half of the array at once, as a right-angle branch does: the line's
+dark run widens towards it, then a second dark run parts from the line and walks out to the
+array's edge (a Y: the line's run widens both ways, then splits in two and the middle goes
+light). The follow phase keeps the dark mask's changes while it follows
+(``FollowPhase.history``); a second dark run for ``SPLIT_M`` of travel, after the line's run
+was wider than ``WIDE_SHARE`` line widths, begins this phase (:func:`split_began`), which
+this module's lazy import keeps off the heap of a run on right angles.
+
+The phase holds the line's direction by the encoders (as the right-angle crossing does),
+feeds every change of the mask since the widening began to a
+:class:`~linefollow_sim.controller.way_angles.WayReading`, and ends once no sensor off the
+line has been dark for ``CLEAR_M`` (or after ``MAX_M``). The ways out come as the reading's
+angles relative to the line arrived on: within ``AXIS_TOLERANCE_RAD`` of straight on or of
+a right angle the right-angle ways ("straight", "left", "right"), else angle tokens ("+45":
+:func:`~linefollow_sim.controller.way_angles.angle_way`). The junction centre is the
+reading's fitted centre, one array offset ahead; then the navigator decides, as at any
+point (:func:`~linefollow_sim.controller.mission.events.decide`).
+"""
+
+import math
+
+from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.mission.events import decide
+from linefollow_sim.controller.mission.phase import Phase
+from linefollow_sim.controller.vocab import EXPLORE, LEFT, RIGHT, RUNNING, STRAIGHT
+from linefollow_sim.controller.way_angles import WayReading, angle_way
+
+SPLIT_M = 0.002  # a second dark run counts once it lasted this much travel (not a flicker)
+WIDE_SHARE = 1.4  # ... and the line's run spanned more than this many line widths before
+LOOK_BACK_M = 0.08  # how far back the widening is looked for
+CLEAR_M = 0.01  # the reading ends this far past the last dark sensor off the line
+MAX_M = 0.10  # ... or this far past its beginning
+AXIS_TOLERANCE_RAD = math.radians(5.0)  # a way this close to an axis is a right-angle way
+
+
+def begin_if_split(
+    m, follow, t: float, s: float, mask: int, offset: float | None
+) -> Command | None:  # noqa: ANN001, E501
+    """Hand over to the angled crossing (made the first time) if the follow phase's dark
+    runs show an angled junction; else None (the follower goes on)."""
+    split_s = follow.split_s
+    if split_s is None:
+        return None
+    began = split_began(m, follow.history, split_s)
+    if began is None:
+        return None
+    if follow.angled is None:
+        follow.angled = AngledCrossingPhase(m)
+        m._phases[follow.angled.name] = follow.angled
+    follow.angled.begin(m, t, s, began, follow.history)
+    follow.history = []
+    follow.split_s = None
+    follow.weak_s = None
+    m.go(follow.angled.name)
+    return follow.angled.step(m, t, s, mask, offset)
+
+
+def split_began(m, history: list, split_s: float) -> float | None:  # noqa: ANN001 - Mission
+    """Where the line's run began to widen (m of travel), if the second dark run that
+    began at ``split_s`` parted from a widened line; None if not (a noise flicker, a line
+    beside the one followed)."""
+    if m.edge_s - split_s < SPLIT_M:
+        return None
+    lateral = m.g.lateral_offsets_m()
+    wide = WIDE_SHARE * m.p.line_width_m
+    began = None
+    for k in range(len(history) - 1, -1, -1):
+        s_k, mask = history[k]
+        if s_k < split_s - LOOK_BACK_M:
+            break
+        if s_k >= split_s:
+            continue
+        span = _one_run_span(mask, lateral)
+        if span is None:
+            if began is not None:
+                break  # the widening's beginning: the mask before it was not one run
+            continue
+        if span > wide:
+            began = s_k
+        elif began is not None:
+            return s_k  # the last reading of the plain line before it widened
+    return began
+
+
+def _one_run_span(mask: int, lateral: tuple) -> float | None:
+    """The lateral span (m) of the dark sensors when they form one run, else None."""
+    lo = hi = None
+    prev = -2
+    for i in range(len(lateral)):
+        if mask >> i & 1:
+            if lo is not None and prev != i - 1:
+                return None
+            if lo is None:
+                lo = i
+            hi = i
+            prev = i
+    if lo is None or hi is None:
+        return None
+    return abs(lateral[lo] - lateral[hi])
+
+
+class AngledCrossingPhase(Phase):
+    """Cross a junction with ways at any angle, reading them; then ask the navigator."""
+
+    name = "angled"
+
+    def __init__(self, m) -> None:  # noqa: ANN001 - Mission
+        lateral = m.g.lateral_offsets_m()
+        self.lateral = lateral
+        self.line_width_m = m.p.line_width_m
+        # The sensors a line width or more off the line arrived on: dark only over a way
+        # leaving it (the follower keeps the line within a few millimetres of the middle).
+        self.off_line = 0
+        for i in range(len(lateral)):
+            if abs(lateral[i]) > m.p.line_width_m:
+                self.off_line |= 1 << i
+        self.reading = WayReading(lateral, m.p.line_width_m)
+        self.begin_s = 0.0
+        self.begin_t = 0.0
+        self.last_off_s = 0.0  # where a sensor off the line was last dark
+        self.side_ref: tuple = (0.0, None, None)
+
+    def begin(self, m, t: float, s: float, begin_s: float, history: list) -> None:  # noqa: ANN001
+        """The widening began at ``begin_s``: hold the line's direction from before it,
+        and read every change of the mask since."""
+        self.begin_s = begin_s
+        self.begin_t = t
+        m.axis.hold(begin_s, m.odo.rotation_rad)
+        self.side_ref = m.axis.side_reference(begin_s, m.g.sensor_offset_m)
+        self.reading = WayReading(self.lateral, self.line_width_m)
+        for s_k, mask in history:
+            if s_k >= begin_s:
+                self.reading.add(s_k, mask)
+        self.last_off_s = m.edge_s
+
+    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:  # noqa: ANN001
+        if mask == m.all_sensors:
+            # The whole array dark: the end zone (or a right-angle line), the crossing's.
+            m.crossing.begin(m, t, s, m.edge_s)
+            m.go("crossing")
+            return m.crossing.step(m, t, s, mask, offset)
+        self.reading.add(m.edge_s, mask)
+        if mask & self.off_line:
+            self.last_off_s = m.edge_s
+        if m.edge_s - self.last_off_s < CLEAR_M and m.edge_s - self.begin_s < MAX_M:
+            return m.hold_axis()
+        side = self.axle_side_m(m)
+        ways = []
+        for a in self.reading.ways(self.begin_s, side):
+            ways.append(relative_way(a))
+        centre_s = self.reading.centre_m + m.branch_offset_m
+        choice = decide(m, t, frozenset(ways), centre_s - s, side)
+        if m.status != RUNNING:
+            return STOP
+        if choice == STRAIGHT:
+            if m.stage == EXPLORE:
+                lost = (t - self.begin_t) - (s - self.begin_s) / m.time_model.cruise_mps
+                m.time_model.add_turn(STRAIGHT, max(0.0, lost))
+            m.follower.reset()
+            m.ignore_until = s + m.p.after_turn_ignore_m
+            m.go("follow")
+            return m.following.step(m, t, s, mask, offset)
+        m.to_centre.begin(centre_s, choice)
+        m.go("to_centre")
+        return m.hold_axis()
+
+    def axle_side_m(self, m) -> float:  # noqa: ANN001 - Mission
+        """The axle's offset from the line arrived on now (left positive)."""
+        return m.axis.side_now(self.side_ref, m.odo.x_m, m.odo.y_m)
+
+
+def relative_way(angle_rad: float) -> str:
+    """The way out at ``angle_rad`` (left positive) off straight on: a right-angle way
+    within ``AXIS_TOLERANCE_RAD`` of one, else its angle token."""
+    if abs(angle_rad) <= AXIS_TOLERANCE_RAD:
+        return STRAIGHT
+    if abs(angle_rad - math.pi / 2) <= AXIS_TOLERANCE_RAD:
+        return LEFT
+    if abs(angle_rad + math.pi / 2) <= AXIS_TOLERANCE_RAD:
+        return RIGHT
+    return angle_way(angle_rad)

@@ -1,0 +1,98 @@
+"""The firmware at junctions whose ways leave at other angles than right angles: a Y is
+seen as a junction, its ways read by angle, and the robot turns to a target angle."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from linefollow_sim.controller.directions import absolute, opposite, relative_turn, unit
+from linefollow_sim.controller.mission.turning import turned_offsets
+from linefollow_sim.controller.planning import TimeModel
+from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
+from linefollow_sim.controller.way_angles import nearest_way, way_angle
+from linefollow_sim.evaluation.report import build_report
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.spec import RunSpec
+from linefollow_sim.track import load_maze
+
+# S north to a Y junction A, its ways at 45 degrees either side; B a 45-degree corner on
+# to the goal G straight north.
+Y_MAZE = """
+version = 2
+name = "y"
+start = "S"
+goal = "G"
+edges = [["S", "A"], ["A", "B"], ["A", "C"], ["B", "G"]]
+[points]
+S = [0, 0]
+A = [0, 40]
+B = [30, 70]
+C = [-30, 70]
+G = [30, 100]
+"""
+
+
+@pytest.fixture(scope="module")
+def y_run(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    path = tmp_path_factory.mktemp("y") / "y.toml"
+    path.write_text(Y_MAZE)
+    return build_report(simulate(RunSpec(load_maze(path), seed=1)))
+
+
+def test_a_y_junction_is_a_junction_with_its_two_ways_read_by_angle(y_run: dict) -> None:
+    first = y_run["explore"]["junctions"][0]
+    assert first["truth"]["point"] == "A"
+    angles = sorted(math.degrees(way_angle(w)) for w in first["ways"])
+    assert len(angles) == 2
+    assert angles[0] == pytest.approx(-45.0, abs=3.0)
+    assert angles[1] == pytest.approx(45.0, abs=3.0)
+    assert first["truth"]["centre_error_cm"] < 2.0
+
+
+def test_the_robot_turns_to_the_way_it_chose_and_follows_it_to_the_next_point(
+    y_run: dict,
+) -> None:
+    first, second = y_run["explore"]["junctions"][:2]
+    assert first["choice"] in first["ways"] and first["choice"] not in (LEFT, RIGHT)
+    # The lowest Direction first (Section III): the way to the right, north-east.
+    assert way_angle(first["choice"]) < 0
+    assert second["truth"]["point"] == "B"
+    assert second["truth"]["centre_error_cm"] < 4.0
+
+
+def test_an_angle_token_turns_a_point_like_the_right_angle_ways() -> None:
+    for way, deg in ((LEFT, 90), (RIGHT, -90), (BACK, 180)):
+        token = ("+" if deg > 0 else "-") + str(abs(deg))
+        got = turned_offsets(token, 0.03, 0.01)
+        assert got == pytest.approx(turned_offsets(way, 0.03, 0.01), abs=1e-12)
+    ahead, left = turned_offsets("+45", 0.02, 0.0)  # a point 2 cm ahead, turned 45 left
+    assert ahead == pytest.approx(0.02 / math.sqrt(2)) and left == pytest.approx(-ahead)
+
+
+def test_directions_at_any_angle_keep_the_papers_numbers_on_the_axes() -> None:
+    assert absolute(2, LEFT) == 3 and type(absolute(2, LEFT)) is int
+    assert absolute(2, "-45") == pytest.approx(1.5)  # north, 45 to the right: north-east
+    assert absolute(1.5, "+45") == 2 and type(absolute(1.5, "+45")) is int
+    assert opposite(1.5) == pytest.approx(3.5)
+    assert relative_turn(2, 1.5) == "-45" and relative_turn(1.5, 3.5) == BACK
+    assert relative_turn(2, 3) == LEFT
+    assert unit(1.5) == pytest.approx((math.sqrt(0.5), math.sqrt(0.5)))
+    assert unit(2) == (0.0, 1.0)
+
+
+def test_a_way_read_again_a_degree_off_matches_within_the_tolerance() -> None:
+    ways = frozenset({"+46", "-44"})
+    assert nearest_way("-45", ways) == "-44"
+    assert nearest_way("+10", ways, math.radians(15)) is None
+    assert nearest_way(STRAIGHT, frozenset({STRAIGHT}), 0.1) == STRAIGHT
+
+
+def test_turns_at_other_angles_are_charged_by_their_angle() -> None:
+    model = TimeModel()
+    assert model.turn_cost_s("+45") == pytest.approx(0.5 * model.turn_s[LEFT])
+    assert model.turn_cost_s("-90") == pytest.approx(model.turn_s[RIGHT])
+    half = 0.5 * (model.turn_s[LEFT] + model.turn_s[BACK])
+    assert model.turn_cost_s("+135") == pytest.approx(half)
+    assert model.turn_cost_s(LEFT) == model.turn_s[LEFT]  # the right angles as measured
