@@ -71,15 +71,6 @@ class JunctionEvent:
         }
 
 
-def listed(ways: frozenset) -> tuple:
-    """The ways in the events' order: the right-angle ways (left, straight, right), then
-    any angle tokens (``mission/angled.py``), from the left round to the right."""
-    out = tuple(w for w in WAYS if w in ways)
-    if len(out) < len(ways):
-        out += tuple(sorted((w for w in ways if w not in WAYS), key=int, reverse=True))
-    return out
-
-
 def decide(
     m,
     t: float,
@@ -124,7 +115,9 @@ def decide(
                 x,
                 y,
                 odo.heading_rad,
-                listed(ways),
+                # the right-angle ways in order, then any angle tokens, left to right
+                tuple(w for w in WAYS if w in ways)
+                + tuple(sorted((w for w in ways if w not in WAYS), key=int, reverse=True)),
                 choice,
                 m.stage,
                 ahead_m,

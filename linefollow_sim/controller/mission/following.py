@@ -64,7 +64,17 @@ class FollowPhase(Phase):
                 self.split_s = None
         else:
             if mask != self.last_mask:
-                self.changed(m, mask)
+                # Keep the mask's change, and where it became two dark runs or more.
+                self.last_mask = mask
+                history = self.history
+                history.append((m.edge_s, mask))
+                if len(history) > HISTORY:
+                    history.pop(0)
+                if mask and not one_dark_run(mask):
+                    if self.split_s is None:
+                        self.split_s = m.edge_s
+                else:
+                    self.split_s = None
             left, right = mask & m.left_group, mask & m.right_group
             begin_s = None
             after = False  # begun after the fact, from a weak reading now over
@@ -150,19 +160,6 @@ class FollowPhase(Phase):
         m.axis.add(s, odo.rotation_rad, offset, odo.x_m, odo.y_m)
         left, right = m.follower.command(offset, t, m.odo)
         return Command(left, right)
-
-    def changed(self, m, mask: int) -> None:  # noqa: ANN001 - Mission
-        """Keep the mask's change (and whether it shows two dark runs or more)."""
-        self.last_mask = mask
-        history = self.history
-        history.append((m.edge_s, mask))
-        if len(history) > HISTORY:
-            history.pop(0)
-        if mask and not one_dark_run(mask):
-            if self.split_s is None:
-                self.split_s = m.edge_s
-        else:
-            self.split_s = None
 
     def dead_end(self, m, s: float, lost_s: float) -> tuple:
         """(ahead_m, axle_side_m): the dead end's point from the axle now, along the
