@@ -9,7 +9,12 @@ import math
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
 
 EAST, NORTH, WEST, SOUTH = 1, 2, 3, 4
-UNIT = {EAST: (1.0, 0.0), NORTH: (0.0, 1.0), WEST: (-1.0, 0.0), SOUTH: (0.0, -1.0)}
+UNIT: dict[float, tuple[float, float]] = {
+    EAST: (1.0, 0.0),
+    NORTH: (0.0, 1.0),
+    WEST: (-1.0, 0.0),
+    SOUTH: (0.0, -1.0),
+}
 _RELATIVE_TURN = {0: STRAIGHT, 1: LEFT, 2: BACK, 3: RIGHT}  # (new - old) mod 4
 _TO_ABSOLUTE = {STRAIGHT: 0, LEFT: 1, BACK: 2, RIGHT: 3}  # added to the heading, mod 4
 

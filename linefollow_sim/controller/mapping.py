@@ -146,7 +146,7 @@ class MappingNavigator(Navigator):
         self.ways: list = [{2}]  # absolute directions out of each point
         self.driven: list = [set()]  # directions driven along, in or out
         self.goal: int | None = None
-        self.direction = 2  # Direction: the robot's absolute heading
+        self.direction: float = 2  # Direction: the robot's absolute heading
         self.edges: dict = {}  # (a, b) a < b -> measured lengths
         self.edge_order: list = []  # the keys of edges, in the order they were found
         self.leaving: dict = {}  # (a, b) -> direction from a to b
@@ -157,7 +157,7 @@ class MappingNavigator(Navigator):
         self._frame_rad = 0.0  # odometry heading minus map heading (the encoders' drift)
         # (distance m, map rotation rad, frame rad, weight) of the last straight segments
         self._frames: list = []
-        self._quarters = 0  # the map heading's quarter turns since the start, unwrapped
+        self._quarters: float = 0  # the map heading's quarter turns since the start, unwrapped
         self._route: list = []  # points still to drive through on a trip
         self._plan: list | None = None  # the fast run's points
         self._plan_i = 0
@@ -302,7 +302,7 @@ class MappingNavigator(Navigator):
             return None
         return 0, (vx, vy)
 
-    def _learn_frame(self, at: Arrival, direction: int) -> None:
+    def _learn_frame(self, at: Arrival, direction: float) -> None:
         """The odometry frame's offset from the map's, from a straight segment's travel
         (its chord's direction: the frame where the robot was half-way along)."""
         if at.segment_m < 0.1:

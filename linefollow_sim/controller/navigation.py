@@ -131,7 +131,7 @@ class LoopGuard:
 
     def __init__(self, tolerance_m: float = 0.08) -> None:
         self.tolerance_m = tolerance_m
-        self.direction = NORTH  # the robot starts heading north
+        self.direction: float = NORTH  # the robot starts heading north
         self.x_m = 0.0
         self.y_m = 0.0
         self._seen: list = []
