@@ -7,12 +7,8 @@ import math
 import pytest
 
 from linefollow_sim.controller.directions import heading_axis
-from linefollow_sim.controller.navigation import (
-    Arrival,
-    HandRuleNavigator,
-    LoopGuard,
-    arrival,
-)
+from linefollow_sim.controller.hand_rule import HandRuleNavigator, LoopGuard
+from linefollow_sim.controller.navigation import Arrival, arrival
 from linefollow_sim.controller.preference import PreferenceNavigator, reduce_direction
 from linefollow_sim.controller.vocab import GOAL_NOT_FOUND, OUTSIDE_CLASS
 

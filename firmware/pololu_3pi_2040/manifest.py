@@ -36,6 +36,7 @@ package(
         "controller/distance.py",
         "controller/follow.py",
         "controller/follow_params.py",
+        "controller/hand_rule.py",
         "controller/kalman.py",
         "controller/line_sensor.py",
         "controller/mapping.py",

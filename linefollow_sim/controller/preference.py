@@ -18,7 +18,8 @@ take ``array[k]``.
 Corners (a single way out) are not junctions: they are followed and not counted.
 """
 
-from linefollow_sim.controller.navigation import Arrival, LoopGuard, Navigator, single_way
+from linefollow_sim.controller.hand_rule import LoopGuard, single_way
+from linefollow_sim.controller.navigation import Arrival, Navigator
 from linefollow_sim.controller.vocab import (
     BACK,
     GOAL_NOT_FOUND,

@@ -29,7 +29,7 @@ from linefollow_sim.controller.mission.motion import LineAxis, SlewLimiter, Whee
 from linefollow_sim.controller.mission.params import MissionParams
 from linefollow_sim.controller.mission.phase import Idle, Phase
 from linefollow_sim.controller.mission.turning import BackUpPhase, StopPhase, TurnPhase
-from linefollow_sim.controller.navigation import HandRuleNavigator, Navigator, StopAtFirstDeadEnd
+from linefollow_sim.controller.navigation import Navigator
 from linefollow_sim.controller.odometry import Odometry
 from linefollow_sim.controller.planning import TimeModel
 from linefollow_sim.controller.segments import START, Segment, SegmentRecorder
@@ -47,6 +47,8 @@ def navigator_for(params: MissionParams) -> Navigator:
 
         return PreferenceNavigator(params.preference)
     if algorithm == "measure-line":
+        from linefollow_sim.controller.hand_rule import StopAtFirstDeadEnd
+
         return StopAtFirstDeadEnd(params.stop_at_point)
     # The race's and the contest's modules are loaded only for their own algorithm: on the
     # robot, a mapping run's bytecode then leaves their share of the heap free.
@@ -58,6 +60,8 @@ def navigator_for(params: MissionParams) -> Navigator:
         from linefollow_sim.controller.mission.contest import FollowNavigator
 
         return FollowNavigator()
+    from linefollow_sim.controller.hand_rule import HandRuleNavigator
+
     return HandRuleNavigator(LEFT if algorithm == "left-hand" else RIGHT)
 
 
