@@ -182,3 +182,19 @@ def relative_way(angle_rad: float) -> str:
     if abs(angle_rad + math.pi / 2) <= AXIS_TOLERANCE_RAD:
         return RIGHT
     return angle_way(angle_rad)
+
+
+def reread(m, history: list, begin_s: float, side_m: float, mask: int) -> tuple:  # noqa: ANN001
+    """(ways, centre_s): a junction the right-angle crossing read, whose branch crossed
+    the array askew, read again by angle from the mask's changes since ``LOOK_BACK_M``
+    before it began; ``side_m`` the axle's side offset, ``mask`` the reading now (the way
+    straight on, as the crossing's probe saw it)."""
+    reading = WayReading(m.g.lateral_offsets_m(), m.p.line_width_m)
+    for s_k, mk in history:
+        if s_k >= begin_s - LOOK_BACK_M:
+            reading.add(s_k, mk)
+    reading.last_mask = mask
+    ways = []
+    for a in reading.ways(begin_s, side_m):
+        ways.append(relative_way(a))
+    return frozenset(ways), reading.centre_m + m.branch_offset_m

@@ -24,6 +24,9 @@ from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import EXPLORE, FAST, LEFT, RIGHT, RUNNING, STRAIGHT
 
+HISTORY = 64  # the mask's last changes kept (as the follow phase keeps them)
+SKEW = 0.36  # tan 20 degrees: a branch this far off square is read by angle
+
 
 class CrossingPhase(Phase):
     name = "crossing"
@@ -52,6 +55,12 @@ class CrossingPhase(Phase):
 
     def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
         p = m.p
+        f = m.following
+        if mask != f.last_mask:  # the mask's changes, for a reading at other angles
+            f.last_mask = mask
+            f.history.append((m.edge_s, mask))
+            if len(f.history) > HISTORY:
+                f.history.pop(0)
         if mask == m.all_sensors:
             if self.all_dark_s is None:
                 self.all_dark_s = m.edge_s
@@ -83,7 +92,13 @@ class CrossingPhase(Phase):
             if mask:
                 self.ways.add(STRAIGHT)
             centre_s = 0.5 * (self.begin_s + self.end_s) + m.branch_offset_m
-            choice = decide(m, t, frozenset(self.ways), centre_s - s, self.axle_side_m(m))
+            ways = frozenset(self.ways)
+            if self.skewed(m, f.history):
+                # Not a right angle: the ways read by angle (mission/angled.py).
+                from linefollow_sim.controller.mission.angled import reread
+
+                ways, centre_s = reread(m, f.history, self.begin_s, self.axle_side_m(m), mask)
+            choice = decide(m, t, ways, centre_s - s, self.axle_side_m(m))
             if m.status != RUNNING:
                 return STOP
             if choice == STRAIGHT:
@@ -112,6 +127,36 @@ class CrossingPhase(Phase):
         if m.edge_s - start >= m.p.weak_branch_m:
             self.ways.add(way)
         return True
+
+    def skewed(self, m, history: list) -> bool:
+        """Whether a side branch crossed the array askew: its outermost sensor's dark
+        stretch and its neighbour's (a right-angle tape darkens both over the same
+        travel; the two are off the line followed) have middles further apart than
+        ``SKEW`` times their spacing (20 degrees off square), in the mask's changes
+        since 3 cm before the crossing began."""
+        n = m.g.sensor_count
+        lat = m.g.lateral_offsets_m()
+        for a, b in ((0, 1), (n - 1, n - 2)):
+            if b < 0 or b >= n:
+                continue
+            mids = []
+            for i in (a, b):
+                on = None
+                mid = None
+                for s_k, mk in history:
+                    if s_k < self.begin_s - 0.03:
+                        continue
+                    if mk >> i & 1:
+                        if on is None:
+                            on = s_k
+                    elif on is not None:
+                        mid = 0.5 * (on + s_k)
+                        break
+                mids.append(mid)
+            if mids[0] is not None and mids[1] is not None:
+                if abs(mids[0] - mids[1]) > SKEW * abs(lat[a] - lat[b]):
+                    return True
+        return False
 
     def axle_side_m(self, m) -> float:
         """The axle's offset from the line now (left positive): before the junction,

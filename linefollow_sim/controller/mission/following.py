@@ -23,7 +23,7 @@ from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, RUNNING
 # A weak branch reading counts only if it began with the robot heading along the line (a
 # follower swinging 10 degrees off it on a bend sees a line as steeply as a branch).
 WEAK_HEADING_RAD = math.radians(5.0)
-HISTORY = 48  # the mask's last changes kept while following
+HISTORY = 64  # the mask's last changes kept while following
 ANGLED_AFTER_M = 0.05  # no angled junction read this soon after a turn (the line left)
 
 
