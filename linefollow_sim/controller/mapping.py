@@ -35,7 +35,15 @@ from linefollow_sim.controller.planning import (
     nearest,
     route_time_s,
 )
-from linefollow_sim.controller.vocab import BACK, GOAL_NOT_FOUND, LOST, STOP_HERE
+from linefollow_sim.controller.vocab import (
+    BACK,
+    GOAL_NOT_FOUND,
+    LEFT,
+    LOST,
+    RIGHT,
+    STOP_HERE,
+    STRAIGHT,
+)
 
 
 class MappingParams(Params):
@@ -118,6 +126,7 @@ class MappingParams(Params):
     max_points: int
 
 
+_AXES = frozenset((LEFT, STRAIGHT, RIGHT))  # the right-angle ways (the rest: angle tokens)
 FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted over
 MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
@@ -578,7 +587,7 @@ class MappingNavigator(Navigator):
         # Arrived along the edge from the plan's last point (a curve ends turned).
         self.direction = opposite(self.leaving[(n, plan[i - 1])])
         way = relative_turn(self.direction, self.leaving[(n, target)])
-        if way not in ways and type(self.direction) is not int:
+        if way not in ways and (way[:1] in ("+", "-") or len(ways) > len(ways & _AXES)):
             from linefollow_sim.controller.way_angles import nearest_way
 
             way = nearest_way(way, ways) or way

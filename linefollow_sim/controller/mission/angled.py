@@ -33,6 +33,7 @@ WIDE_SHARE = 1.4  # ... and the line's run spanned more than this many line widt
 LOOK_BACK_M = 0.08  # how far back the widening is looked for
 CLEAR_M = 0.01  # the reading ends this far past the last dark sensor off the line
 MAX_M = 0.10  # ... or this far past its beginning
+FEED_BEFORE_M = 0.03  # a right-angle crossing read on by angle: its changes from this before
 AXIS_TOLERANCE_RAD = math.radians(5.0)  # a way this close to an axis is a right-angle way
 
 
@@ -47,15 +48,7 @@ def begin_if_split(
     began = split_began(m, follow.history, split_s)
     if began is None:
         return None
-    if follow.angled is None:
-        follow.angled = AngledCrossingPhase(m)
-        m._phases[follow.angled.name] = follow.angled
-    follow.angled.begin(m, t, s, began, follow.history)
-    follow.history = []
-    follow.split_s = None
-    follow.weak_s = None
-    m.go(follow.angled.name)
-    return follow.angled.step(m, t, s, mask, offset)
+    return _begin(m, follow, t, s, began, mask, offset, began)
 
 
 def split_began(m, history: list, split_s: float) -> float | None:  # noqa: ANN001 - Mission
@@ -68,7 +61,7 @@ def split_began(m, history: list, split_s: float) -> float | None:  # noqa: ANN0
     wide = WIDE_SHARE * m.p.line_width_m
     began = None
     for k in range(len(history) - 1, -1, -1):
-        s_k, mask = history[k]
+        s_k, mask = history[k][0], history[k][1]
         if s_k < split_s - LOOK_BACK_M:
             break
         if s_k >= split_s:
@@ -121,20 +114,33 @@ class AngledCrossingPhase(Phase):
         self.begin_s = 0.0
         self.begin_t = 0.0
         self.last_off_s = 0.0  # where a sensor off the line was last dark
+        self.turned_sum = 0.0
+        self.turned_n = 0
         self.side_ref: tuple = (0.0, None, None)
 
-    def begin(self, m, t: float, s: float, begin_s: float, history: list) -> None:  # noqa: ANN001
-        """The widening began at ``begin_s``: hold the line's direction from before it,
-        and read every change of the mask since."""
+    def begin(self, m, t: float, s: float, begin_s: float, history: list, feed_s: float) -> None:  # noqa: ANN001, E501
+        """The junction began at ``begin_s``: hold the line's direction from before it,
+        and read every change of the mask since ``feed_s``."""
         self.begin_s = begin_s
         self.begin_t = t
         m.axis.hold(begin_s, m.odo.rotation_rad)
         self.side_ref = m.axis.side_reference(begin_s, m.g.sensor_offset_m)
         self.reading = WayReading(self.lateral, self.line_width_m)
-        for s_k, mask in history:
-            if s_k >= begin_s:
-                self.reading.add(s_k, mask)
+        self.turned_sum = 0.0  # the heading off the line, summed over readings off it
+        self.turned_n = 0
+        for s_k, mask, rot in history:
+            if s_k >= feed_s:
+                self.add(m, s_k, mask, rot)
         self.last_off_s = m.edge_s
+
+    def add(self, m, along_m: float, mask: int, rotation_rad: float) -> None:  # noqa: ANN001
+        """One reading; where a sensor off the line is dark, note the heading off the
+        line's held direction (the follower steered towards the way before the reading
+        began, and the ways' angles are read against the travel)."""
+        self.reading.add(along_m, mask)
+        if mask & self.off_line:
+            self.turned_sum += rotation_rad - m.axis.held_rad
+            self.turned_n += 1
 
     def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:  # noqa: ANN001
         if mask == m.all_sensors:
@@ -142,15 +148,17 @@ class AngledCrossingPhase(Phase):
             m.crossing.begin(m, t, s, m.edge_s)
             m.go("crossing")
             return m.crossing.step(m, t, s, mask, offset)
-        self.reading.add(m.edge_s, mask)
+        if mask != self.reading.last_mask:
+            self.add(m, m.edge_s, mask, m.odo.rotation_rad)
         if mask & self.off_line:
             self.last_off_s = m.edge_s
         if m.edge_s - self.last_off_s < CLEAR_M and m.edge_s - self.begin_s < MAX_M:
             return m.hold_axis()
         side = self.axle_side_m(m)
+        turned = self.turned_sum / self.turned_n if self.turned_n else 0.0
         ways = []
         for a in self.reading.ways(self.begin_s, side):
-            ways.append(relative_way(a))
+            ways.append(relative_way(a if a == 0.0 else a + turned))
         centre_s = self.reading.centre_m + m.branch_offset_m
         choice = decide(m, t, frozenset(ways), centre_s - s, side)
         if m.status != RUNNING:
@@ -184,17 +192,21 @@ def relative_way(angle_rad: float) -> str:
     return angle_way(angle_rad)
 
 
-def reread(m, history: list, begin_s: float, side_m: float, mask: int) -> tuple:  # noqa: ANN001
-    """(ways, centre_s): a junction the right-angle crossing read, whose branch crossed
-    the array askew, read again by angle from the mask's changes since ``LOOK_BACK_M``
-    before it began; ``side_m`` the axle's side offset, ``mask`` the reading now (the way
-    straight on, as the crossing's probe saw it)."""
-    reading = WayReading(m.g.lateral_offsets_m(), m.p.line_width_m)
-    for s_k, mk in history:
-        if s_k >= begin_s - LOOK_BACK_M:
-            reading.add(s_k, mk)
-    reading.last_mask = mask
-    ways = []
-    for a in reading.ways(begin_s, side_m):
-        ways.append(relative_way(a))
-    return frozenset(ways), reading.centre_m + m.branch_offset_m
+def read_on(m, t: float, s: float, begin_s: float, mask: int, offset: float | None) -> Command:  # noqa: ANN001, E501
+    """The right-angle crossing that began at ``begin_s`` saw ways at other angles: read
+    them on in phase ``angled``, from the mask's changes since ``LOOK_BACK_M`` before."""
+    return _begin(m, m.following, t, s, begin_s, mask, offset, begin_s - FEED_BEFORE_M)
+
+
+def _begin(
+    m, follow, t: float, s: float, began: float, mask: int, offset: float | None, feed_s: float
+) -> Command:  # noqa: ANN001, E501
+    if follow.angled is None:
+        follow.angled = AngledCrossingPhase(m)
+        m._phases[follow.angled.name] = follow.angled
+    follow.angled.begin(m, t, s, began, follow.history, feed_s)
+    follow.history = []
+    follow.split_s = None
+    follow.weak_s = None
+    m.go(follow.angled.name)
+    return follow.angled.step(m, t, s, mask, offset)

@@ -58,7 +58,7 @@ class CrossingPhase(Phase):
         f = m.following
         if mask != f.last_mask:  # the mask's changes, for a reading at other angles
             f.last_mask = mask
-            f.history.append((m.edge_s, mask))
+            f.history.append((m.edge_s, mask, m.odo.rotation_rad))
             if len(f.history) > HISTORY:
                 f.history.pop(0)
         if mask == m.all_sensors:
@@ -92,13 +92,19 @@ class CrossingPhase(Phase):
             if mask:
                 self.ways.add(STRAIGHT)
             centre_s = 0.5 * (self.begin_s + self.end_s) + m.branch_offset_m
-            ways = frozenset(self.ways)
-            if self.skewed(m, f.history):
-                # Not a right angle: the ways read by angle (mission/angled.py).
-                from linefollow_sim.controller.mission.angled import reread
+            if (
+                mask & m.outer_sensors
+                or mask
+                and not mask & m.centre_bits
+                or self.skewed(m, f.history)
+            ):
+                # Not a right angle (an outermost sensor dark again past the crossing, the
+                # tape ahead off the middle, or a branch askew): read on by angle
+                # (mission/angled.py).
+                from linefollow_sim.controller.mission.angled import read_on
 
-                ways, centre_s = reread(m, f.history, self.begin_s, self.axle_side_m(m), mask)
-            choice = decide(m, t, ways, centre_s - s, self.axle_side_m(m))
+                return read_on(m, t, s, self.begin_s, mask, offset)
+            choice = decide(m, t, frozenset(self.ways), centre_s - s, self.axle_side_m(m))
             if m.status != RUNNING:
                 return STOP
             if choice == STRAIGHT:
@@ -143,19 +149,23 @@ class CrossingPhase(Phase):
             for i in (a, b):
                 on = None
                 mid = None
-                for s_k, mk in history:
+                for row in history:
+                    s_k = row[0]
                     if s_k < self.begin_s - 0.03:
                         continue
-                    if mk >> i & 1:
+                    if row[1] >> i & 1:
                         if on is None:
                             on = s_k
                     elif on is not None:
                         mid = 0.5 * (on + s_k)
                         break
                 mids.append(mid)
-            if mids[0] is not None and mids[1] is not None:
-                if abs(mids[0] - mids[1]) > SKEW * abs(lat[a] - lat[b]):
-                    return True
+            if (
+                mids[0] is not None
+                and mids[1] is not None
+                and abs(mids[0] - mids[1]) > SKEW * abs(lat[a] - lat[b])
+            ):
+                return True
         return False
 
     def axle_side_m(self, m) -> float:

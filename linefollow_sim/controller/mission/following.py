@@ -40,7 +40,7 @@ class FollowPhase(Phase):
         self.search_dir = 1
         self.seen_ticks = 0  # readings in a row with the line seen
         self.gap_before: float | None = None  # the gap the last reading broke, if any
-        # The mask's changes while following, (where, mask), the last HISTORY of them: what
+        # The mask's changes while following, (where, mask, rotation), the last HISTORY: what
         # an angled junction's reading begins with (``mission/angled.py``).
         self.history: list = []
         self.last_mask = 0
@@ -67,7 +67,7 @@ class FollowPhase(Phase):
                 # Keep the mask's change, and where it became two dark runs or more.
                 self.last_mask = mask
                 history = self.history
-                history.append((m.edge_s, mask))
+                history.append((m.edge_s, mask, m.odo.rotation_rad))
                 if len(history) > HISTORY:
                     history.pop(0)
                 if mask and not one_dark_run(mask):

@@ -125,6 +125,7 @@ class Mission:
         self.right_group = ((1 << n) - 1) ^ ((1 << (n - n // 2)) - 1)
         self.all_sensors = (1 << n) - 1
         self.outer_sensors = 1 | 1 << (n - 1)
+        self.centre_bits = 3 << (n // 2 - 1) if n % 2 == 0 else 1 << (n // 2)  # the middle
         self.left_marks, self.left_weak = branch_marks(self.left_group, 1)
         self.right_marks, self.right_weak = branch_marks(self.right_group, 1 << (n - 1))
         # The probe must come before the junction centre, which the axle reaches one sensor
