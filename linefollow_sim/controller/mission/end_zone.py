@@ -54,14 +54,16 @@ class EndZonePhase(Phase):
         tape under part of the array, not all of it, is the line going on: the goal is
         a pass-through point with a way straight on. Then decide (None: still crossing)."""
         past = s - self.edge_s - m.p.end_zone_size_m
-        if past >= PROBE_FROM_M and mask and mask != m.all_sensors:
+        if past >= PROBE_FROM_M and mask and mask != m.all_sensors and self.narrow(m, mask):
             self.line_on = True
         if past < PROBE_TO_M:
             return m.hold_axis()
         self.probing = False
         c = m.crossing
         goal_ahead = self.edge_s - s + m.g.sensor_offset_m + m.p.end_zone_size_m / 2
-        ways = frozenset((STRAIGHT,)) if self.line_on else frozenset()
+        # A line going on is still there at the window's end (a zone met at an angle
+        # ends in a corner, as narrow as a line for a centimetre, then nothing).
+        ways = frozenset((STRAIGHT,)) if self.line_on and mask else frozenset()
         self.choice = decide(m, t, ways, goal_ahead, c.axle_side_m(m), goal=True)
         if m.status != RUNNING and m.status != EXPLORED:
             return STOP
@@ -71,6 +73,16 @@ class EndZonePhase(Phase):
             m.go("follow")
             return m.following.step(m, t, s, mask, offset)
         return None
+
+    def narrow(self, m, mask: int) -> bool:
+        """Whether the dark sensors span no more than a line (1.5 line widths): a zone met
+        at an angle still lies under much of the array past its nominal size."""
+        lat = m.g.lateral_offsets_m()
+        lo, hi = 1.0, -1.0
+        for i in range(len(lat)):
+            if mask >> i & 1:
+                lo, hi = min(lo, lat[i]), max(hi, lat[i])
+        return hi - lo <= 1.5 * m.p.line_width_m
 
     def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
         if self.probing:
