@@ -257,10 +257,22 @@ def angled_turn_cost_s(turn: str, side_s: float, back_s: float) -> float:
 ANGLE_TOLERANCE_RAD = math.radians(15.0)
 
 
-def turn_window(way: str) -> tuple[int, float, float]:
+def turn_window(
+    way: str, ahead_m: float = 0.0, side_m: float = 0.0, offset_m: float = 0.04
+) -> tuple[int, float, float]:
     """(direction +1 left / -1 right, least turn, most turn) in rad for a turn to the
-    angle token ``way``: the line is taken between them."""
-    target = way_angle(way)
+    angle token ``way``: the line is taken between them.
+
+    The array, ``offset_m`` ahead of the axle, meets the way's line where it crosses its
+    circle round the axle: with the junction ``ahead_m`` ahead of the axle and the axle
+    ``side_m`` left of the line (the junction that far to its right), the array's centre
+    lies on the way (angle phi) at the turn theta with
+    offset sin(phi - theta) = ahead sin(phi) + side cos(phi) (a centimetre short of the
+    junction turns a 135-degree way's line 10 degrees nearer on a 4 cm array)."""
+    phi = way_angle(way)
+    k = (ahead_m * math.sin(phi) + side_m * math.cos(phi)) / offset_m
+    k = max(-0.9, min(0.9, k))
+    target = phi - math.asin(k)
     a = abs(target)
     return (1 if target > 0 else -1), max(0.0, a - ANGLE_TOLERANCE_RAD), a + ANGLE_TOLERANCE_RAD
 

@@ -125,6 +125,7 @@ class AngledCrossingPhase(Phase):
         self.begin_t = t
         m.axis.hold(begin_s, m.odo.rotation_rad)
         self.side_ref = m.axis.side_reference(begin_s, m.g.sensor_offset_m)
+        m.crossing.side_ref = self.side_ref  # the stop after it reads the axle's side there
         self.reading = WayReading(self.lateral, self.line_width_m)
         self.turned_sum = 0.0  # the heading off the line, summed over readings off it
         self.turned_n = 0

@@ -139,7 +139,10 @@ class TurnPhase(Phase):
             # tolerance of the way's angle (way_angles.turn_window).
             from linefollow_sim.controller.way_angles import turn_window
 
-            self.direction, self.min_rad, self.max_rad = turn_window(way)
+            ahead = m.reopen[1] - m.odo.distance_m if m.reopen is not None else 0.0
+            side = m.point_side_m
+            offset = m.g.sensor_offset_m
+            self.direction, self.min_rad, self.max_rad = turn_window(way, ahead, side, offset)
         self.aim_rad = None
         self.was_blind = self.blind
 
