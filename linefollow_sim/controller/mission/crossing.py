@@ -92,7 +92,7 @@ class CrossingPhase(Phase):
             if mask:
                 self.ways.add(STRAIGHT)
             centre_s = 0.5 * (self.begin_s + self.end_s) + m.branch_offset_m
-            if (
+            if not m.g.sensor_x_m and (
                 mask & m.outer_sensors
                 or mask
                 and not mask & m.centre_bits
@@ -100,7 +100,8 @@ class CrossingPhase(Phase):
             ):
                 # Not a right angle (an outermost sensor dark again past the crossing, the
                 # tape ahead off the middle, or a branch askew): read on by angle
-                # (mission/angled.py).
+                # (mission/angled.py; on a board whose sensors are one row, which the
+                # reading assumes).
                 from linefollow_sim.controller.mission.angled import read_on
 
                 return read_on(m, t, s, self.begin_s, mask, offset)

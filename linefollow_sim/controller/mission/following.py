@@ -97,7 +97,11 @@ class FollowPhase(Phase):
                     begin_s = self.weak_s
                     after = True
                 self.weak_s = None
-            elif self.split_s is not None and s >= m.ignore_until + ANGLED_AFTER_M:
+            elif (
+                self.split_s is not None
+                and s >= m.ignore_until + ANGLED_AFTER_M
+                and not m.g.sensor_x_m  # angled ways are read on a row of sensors
+            ):
                 from linefollow_sim.controller.mission.angled import begin_if_split
 
                 cmd = begin_if_split(m, self, t, s, mask, offset)
