@@ -11,7 +11,7 @@ from linefollow_sim.controller.directions import absolute, opposite, relative_tu
 from linefollow_sim.controller.mission.turning import turned_offsets
 from linefollow_sim.controller.planning import TimeModel
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
-from linefollow_sim.controller.way_angles import nearest_way, way_angle
+from linefollow_sim.controller.way_angles import nearest_way, turn_window, way_angle
 from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.sim.loop import simulate
 from linefollow_sim.spec import RunSpec
@@ -34,11 +34,57 @@ G = [30, 100]
 """
 
 
+# The goal at the end of a 45-degree line: the end zone is crossed diagonally.
+Y_GOAL_MAZE = """
+version = 2
+name = "y_goal"
+start = "S"
+goal = "B"
+edges = [["S", "A"], ["A", "B"], ["A", "C"]]
+[points]
+S = [0, 0]
+A = [0, 40]
+B = [30, 70]
+C = [-30, 70]
+"""
+
+# S north to A, a branch 45 degrees to the left (to C), the goal B straight on.
+BRANCH_MAZE = """
+version = 2
+name = "branch45"
+start = "S"
+goal = "B"
+edges = [["S", "A"], ["A", "B"], ["A", "C"]]
+[points]
+S = [0, 0]
+A = [0, 40]
+B = [0, 80]
+C = [-30, 70]
+"""
+
+
+def _run(tmp_path_factory: pytest.TempPathFactory, text: str) -> dict:
+    path = tmp_path_factory.mktemp("angled") / "maze.toml"
+    path.write_text(text)
+    return build_report(simulate(RunSpec(load_maze(path), seed=1)))
+
+
 @pytest.fixture(scope="module")
 def y_run(tmp_path_factory: pytest.TempPathFactory) -> dict:
-    path = tmp_path_factory.mktemp("y") / "y.toml"
-    path.write_text(Y_MAZE)
-    return build_report(simulate(RunSpec(load_maze(path), seed=1)))
+    return _run(tmp_path_factory, Y_MAZE)
+
+
+@pytest.mark.parametrize("text", [Y_MAZE, Y_GOAL_MAZE, BRANCH_MAZE], ids=["y", "y_goal", "branch"])
+def test_a_y_junction_and_a_45_degree_branch_are_mapped(
+    tmp_path_factory: pytest.TempPathFactory, text: str
+) -> None:
+    """The default firmware (PID): the run ends in the end zone with the maze's points
+    and edges, none of them farther than 4 cm (the Y's arms and the corner read by angle,
+    the end zone met along a 45-degree line read as a goal with no line going on)."""
+    report = _run(tmp_path_factory, text)
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"], report["truth"]["problems"]
+    assert report["truth"]["max_point_error_cm"] < 4.0
 
 
 def test_a_y_junction_is_a_junction_with_its_two_ways_read_by_angle(y_run: dict) -> None:
@@ -96,3 +142,21 @@ def test_turns_at_other_angles_are_charged_by_their_angle() -> None:
     half = 0.5 * (model.turn_s[LEFT] + model.turn_s[BACK])
     assert model.turn_cost_s("+135") == pytest.approx(half)
     assert model.turn_cost_s(LEFT) == model.turn_s[LEFT]  # the right angles as measured
+
+
+def test_a_turn_to_an_angle_aims_where_the_array_meets_the_ways_line() -> None:
+    """On the junction the array meets the way at its own angle; a centre 1.5 cm ahead
+    (the robot stopped short) brings a 135-degree way's line 15.4 degrees nearer on a 4 cm
+    array; the window is 15 degrees either side."""
+    tol = math.radians(15.0)
+    direction, lo, hi = turn_window("+135")
+    assert direction == 1
+    assert lo == pytest.approx(math.radians(135) - tol) and hi == pytest.approx(
+        math.radians(135) + tol
+    )
+    _, lo, hi = turn_window("-135", ahead_m=0.015, side_m=0.0, offset_m=0.04)
+    centre = 0.5 * (lo + hi)
+    assert math.degrees(centre) == pytest.approx(
+        135 - math.degrees(math.asin(0.015 * math.sin(math.radians(135)) / 0.04))
+    )
+    assert math.degrees(centre) == pytest.approx(119.6, abs=0.1)
