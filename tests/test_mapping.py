@@ -7,7 +7,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from linefollow_sim.controller.mapping import MappingNavigator, MappingParams, absolute
-from linefollow_sim.controller.navigation import STOP_HERE, arrival
+from linefollow_sim.controller.navigation import arrival
+from linefollow_sim.controller.vocab import STOP_HERE
 from linefollow_sim.evaluation.grading import true_ways
 from linefollow_sim.track import load_maze
 from linefollow_sim.track.model import DIRECTION_VECTORS

@@ -8,8 +8,8 @@ import math
 import pytest
 
 from linefollow_sim.controller.mapping import MappingNavigator, MappingParams
-from linefollow_sim.controller.navigation import STOP_HERE, arrival
-from linefollow_sim.controller.vocab import GOAL_NOT_FOUND, STRAIGHT
+from linefollow_sim.controller.navigation import arrival
+from linefollow_sim.controller.vocab import GOAL_NOT_FOUND, STOP_HERE, STRAIGHT
 from linefollow_sim.errors import MazeFormatError
 from linefollow_sim.track import load_maze
 from linefollow_sim.track.generate import generate

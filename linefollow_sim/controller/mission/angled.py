@@ -30,6 +30,7 @@ from linefollow_sim.controller.way_angles import WayReading, angle_way
 
 SPLIT_M = 0.002  # a second dark run counts once it lasted this much travel (not a flicker)
 WIDE_SHARE = 1.4  # ... and the line's run spanned more than this many line widths before
+SPLIT_HEADING_RAD = math.radians(12.0)  # ... with the robot heading along the line
 LOOK_BACK_M = 0.08  # how far back the widening is looked for
 CLEAR_M = 0.01  # the reading ends this far past the last dark sensor off the line
 MAX_M = 0.10  # ... or this far past its beginning
@@ -57,6 +58,9 @@ def split_began(m, history: list, split_s: float) -> float | None:  # noqa: ANN0
     beside the one followed)."""
     if m.edge_s - split_s < SPLIT_M:
         return None
+    rot = m.odo.rotation_rad
+    if abs(rot - m.axis.mean(m.odo.distance_m, rot)) > SPLIT_HEADING_RAD:
+        return None  # swung off the line (a bend, a pivot): a line seen steeply, not a way
     lateral = m.g.lateral_offsets_m()
     wide = WIDE_SHARE * m.p.line_width_m
     began = None
@@ -160,6 +164,12 @@ class AngledCrossingPhase(Phase):
         ways = []
         for a in self.reading.ways(self.begin_s, side):
             ways.append(relative_way(a if a == 0.0 else a + turned))
+        if not ways:
+            # No way read at all (no tape under the middle, no way fitted): not a
+            # junction the reading can tell; the follower takes over again.
+            m.follower.reset()
+            m.go("follow")
+            return m.following.step(m, t, s, mask, offset)
         centre_s = self.reading.centre_m + m.branch_offset_m
         choice = decide(m, t, frozenset(ways), centre_s - s, side)
         if m.status != RUNNING:

@@ -19,13 +19,17 @@ keeps the axle's side offset from the line (from the array's last reading before
 junction and the encoders since), so that segments end and start at the junction itself.
 """
 
+import math
+
 from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.line_sensor import one_dark_run
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import EXPLORE, FAST, LEFT, RIGHT, RUNNING, STRAIGHT
 
 HISTORY = 64  # the mask's last changes kept (as the follow phase keeps them)
 SKEW = 0.36  # tan 20 degrees: a branch this far off square is read by angle
+SKEW_ONE_SIDE = 0.7  # tan 35 degrees: the same from one side's stretches alone
 
 
 class CrossingPhase(Phase):
@@ -93,13 +97,12 @@ class CrossingPhase(Phase):
                 self.ways.add(STRAIGHT)
             centre_s = 0.5 * (self.begin_s + self.end_s) + m.branch_offset_m
             if not m.g.sensor_x_m and (
-                mask & m.outer_sensors
-                or mask
-                and not mask & m.centre_bits
+                mask
+                and (not one_dark_run(mask) or not mask & m.centre_bits)
                 or self.skewed(m, f.history)
             ):
-                # Not a right angle (an outermost sensor dark again past the crossing, the
-                # tape ahead off the middle, or a branch askew): read on by angle
+                # Not a right angle (a second tape beside the one ahead past the crossing,
+                # the tape ahead off the middle, or a branch askew): read on by angle
                 # (mission/angled.py; on a board whose sensors are one row, which the
                 # reading assumes).
                 from linefollow_sim.controller.mission.angled import read_on
@@ -136,38 +139,55 @@ class CrossingPhase(Phase):
         return True
 
     def skewed(self, m, history: list) -> bool:
-        """Whether a side branch crossed the array askew: its outermost sensor's dark
-        stretch and its neighbour's (a right-angle tape darkens both over the same
-        travel; the two are off the line followed) have middles further apart than
-        ``SKEW`` times their spacing (20 degrees off square), in the mask's changes
-        since 3 cm before the crossing began."""
+        """Whether a side branch crossed the array askew: the middles of its outermost
+        sensor's dark stretch and its neighbour's (both off the line followed) lie along
+        the travel as a tape square to the line would put them, with the robot turned
+        as it was off the line's held direction (tan of it times their spacing), within
+        ``SKEW`` times their spacing (20 degrees; with both sides read, their two slopes
+        within that of each other: a line across), in the mask's changes since 3 cm
+        before the crossing began (each sensor's first stretch after a light reading, no
+        longer than a tape met 30 degrees off square; none where the line followed lay
+        under the inner one before the crossing)."""
         n = m.g.sensor_count
         lat = m.g.lateral_offsets_m()
+        held = m.axis.held_rad
+        slopes: list = []
+        tans: list = []
         for a, b in ((0, 1), (n - 1, n - 2)):
             if b < 0 or b >= n:
                 continue
             mids = []
+            turned = 0.0
             for i in (a, b):
                 on = None
                 mid = None
+                light = False  # seen light first (a stretch begun before tells nothing)
                 for row in history:
-                    s_k = row[0]
-                    if s_k < self.begin_s - 0.03:
+                    if row[0] < self.begin_s - 0.03:
                         continue
+                    if row[0] < self.begin_s - 0.005 and row[1] >> b & 1:
+                        break  # the line followed drifted under the inner one: no reading
                     if row[1] >> i & 1:
-                        if on is None:
-                            on = s_k
+                        if on is None and light:
+                            on = row[0]
+                            turned += 0.5 * (row[2] - held)
                     elif on is not None:
-                        mid = 0.5 * (on + s_k)
+                        # A stretch longer than a tape met 30 degrees off square is the
+                        # line followed itself, drifted under the sensor.
+                        if row[0] - on <= 2.0 * m.p.line_width_m:
+                            mid = 0.5 * (on + row[0])
                         break
+                    else:
+                        light = True
                 mids.append(mid)
-            if (
-                mids[0] is not None
-                and mids[1] is not None
-                and abs(mids[0] - mids[1]) > SKEW * abs(lat[a] - lat[b])
-            ):
-                return True
-        return False
+            if mids[0] is not None and mids[1] is not None:
+                slopes.append((mids[0] - mids[1]) / (lat[a] - lat[b]))
+                tans.append(math.tan(turned))
+        if len(slopes) == 2:
+            # A line across both sides: one slope, whatever the robot's heading.
+            return abs(slopes[0] - slopes[1]) > SKEW
+        # One side: against the heading held, which a bend before the junction biases.
+        return bool(slopes) and abs(slopes[0] - tans[0]) > SKEW_ONE_SIDE
 
     def axle_side_m(self, m) -> float:
         """The axle's offset from the line now (left positive): before the junction,
