@@ -126,7 +126,10 @@ class MappingParams(Params):
     max_points: int
 
 
-_AXES = frozenset((LEFT, STRAIGHT, RIGHT))  # the right-angle ways (the rest: angle tokens)
+_AXES = frozenset((LEFT, STRAIGHT, RIGHT))
+_QUARTER_VALUES = frozenset(
+    (1, 2, 3, 4)
+)  # the axes' Directions  # the right-angle ways (the rest: angle tokens)
 FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted over
 MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
@@ -414,9 +417,12 @@ class MappingNavigator(Navigator):
             self.driven.append(set())
         if at.goal:
             self.goal = n
-        if type(self.direction) is not int:
+        if type(self.direction) is not int or len(self.ways[n] & _QUARTER_VALUES) < len(
+            self.ways[n]
+        ):
             # Arrived along the way the point's own reading gave (ways at other angles
-            # are read a degree or two differently each time: matched within a tolerance).
+            # are read a degree or two differently each time, or as a right angle:
+            # matched within a tolerance).
             from linefollow_sim.controller.way_angles import canonical
 
             self.direction = opposite(canonical(self.ways[n], opposite(self.direction)))
@@ -591,7 +597,7 @@ class MappingNavigator(Navigator):
             from linefollow_sim.controller.way_angles import nearest_way
 
             way = nearest_way(way, ways) or way
-        if way not in ways:
+        if way not in ways and not (way[:1] in ("+", "-") and ways):
             self.failure = LOST
             self.failure_reason = (
                 f"fast run: at point {n} the plan turns {way}, the robot sees {sorted(ways)}"

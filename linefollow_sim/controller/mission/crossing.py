@@ -139,15 +139,16 @@ class CrossingPhase(Phase):
         return True
 
     def skewed(self, m, history: list) -> bool:
-        """Whether a side branch crossed the array askew: the middles of its outermost
-        sensor's dark stretch and its neighbour's (both off the line followed) lie along
-        the travel as a tape square to the line would put them, with the robot turned
-        as it was off the line's held direction (tan of it times their spacing), within
-        ``SKEW`` times their spacing (20 degrees; with both sides read, their two slopes
-        within that of each other: a line across), in the mask's changes since 3 cm
-        before the crossing began (each sensor's first stretch after a light reading, no
-        longer than a tape met 30 degrees off square; none where the line followed lay
-        under the inner one before the crossing)."""
+        """Whether a side branch crossed the array askew: where its outermost sensor
+        and that one's neighbour (both off the line followed) began to read it lie along
+        the travel as a tape square to the line would put them (both at once, or the
+        tangent of the robot's turn off the line's held direction times their spacing
+        apart) within ``SKEW`` times their spacing (20 degrees; with both sides read,
+        their two slopes against each other: a line across has one, whatever the
+        heading), in the mask's changes since 3 cm before the crossing began. Each
+        sensor's first dark reading after a light one counts, not one whose stretch
+        outlasted a tape met 30 degrees off square; none where the line followed lay
+        under the inner one before the crossing."""
         n = m.g.sensor_count
         lat = m.g.lateral_offsets_m()
         held = m.axis.held_rad
@@ -156,11 +157,10 @@ class CrossingPhase(Phase):
         for a, b in ((0, 1), (n - 1, n - 2)):
             if b < 0 or b >= n:
                 continue
-            mids = []
+            starts = []
             turned = 0.0
             for i in (a, b):
                 on = None
-                mid = None
                 light = False  # seen light first (a stretch begun before tells nothing)
                 for row in history:
                     if row[0] < self.begin_s - 0.03:
@@ -172,19 +172,16 @@ class CrossingPhase(Phase):
                             on = row[0]
                             turned += 0.5 * (row[2] - held)
                     elif on is not None:
-                        # A stretch longer than a tape met 30 degrees off square is the
-                        # line followed itself, drifted under the sensor.
-                        if row[0] - on <= 2.0 * m.p.line_width_m:
-                            mid = 0.5 * (on + row[0])
+                        if row[0] - on > 2.0 * m.p.line_width_m:
+                            on = None  # the line followed itself, drifted under it
                         break
                     else:
                         light = True
-                mids.append(mid)
-            if mids[0] is not None and mids[1] is not None:
-                slopes.append((mids[0] - mids[1]) / (lat[a] - lat[b]))
+                starts.append(on)
+            if starts[0] is not None and starts[1] is not None:
+                slopes.append((starts[0] - starts[1]) / (lat[a] - lat[b]))
                 tans.append(math.tan(turned))
         if len(slopes) == 2:
-            # A line across both sides: one slope, whatever the robot's heading.
             return abs(slopes[0] - slopes[1]) > SKEW
         # One side: against the heading held, which a bend before the junction biases.
         return bool(slopes) and abs(slopes[0] - tans[0]) > SKEW_ONE_SIDE

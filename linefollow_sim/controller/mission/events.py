@@ -102,7 +102,11 @@ def decide(
     arrival = Arrival(x, y, odo.heading_rad, odo.distance_m, seg_m, goal, m.time_model, *geo)
     nav = m.navigator
     choice = nav.choose(ways, arrival)
-    impossible = choice not in (BACK, STOP_HERE) and choice not in ways
+    # A way at an angle the robot read differently now (a degree or two off, or as a
+    # right angle): the turn to that angle looks for the line within its tolerance.
+    impossible = (
+        choice not in (BACK, STOP_HERE) and choice not in ways and not (choice[:1] in "+-" and ways)
+    )
     if choice == STRAIGHT and not impossible:
         m.open_segment(index, ahead_m, side)  # the point is still ahead of the axle
     else:
