@@ -97,12 +97,11 @@ class CrossingPhase(Phase):
                 self.ways.add(STRAIGHT)
             centre_s = 0.5 * (self.begin_s + self.end_s) + m.branch_offset_m
             if not m.g.sensor_x_m and (
-                mask
-                and (not one_dark_run(mask) or not mask & m.centre_bits)
-                or self.skewed(m, f.history)
+                mask and not one_dark_run(mask) or self.skewed(m, f.history)
             ):
                 # Not a right angle (a second tape beside the one ahead past the crossing,
-                # the tape ahead off the middle, or a branch askew): read on by angle
+                # or a branch askew; not the tape ahead off the middle alone: a curve
+                # leaving the junction puts it there too): read on by angle
                 # (mission/angled.py; on a board whose sensors are one row, which the
                 # reading assumes).
                 from linefollow_sim.controller.mission.angled import read_on

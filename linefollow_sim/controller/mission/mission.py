@@ -125,12 +125,6 @@ class Mission:
         self.right_group = ((1 << n) - 1) ^ ((1 << (n - n // 2)) - 1)
         self.all_sensors = (1 << n) - 1
         self.outer_sensors = 1 | 1 << (n - 1)
-        # The sensors within a line width of the middle: tape ahead under none of them
-        # past a crossing lies at an angle (a curve leaving the junction diverges less).
-        self.centre_bits = 0
-        for i, y in enumerate(geometry.lateral_offsets_m()):
-            if abs(y) < params.line_width_m:
-                self.centre_bits |= 1 << i
         self.left_marks, self.left_weak = branch_marks(self.left_group, 1)
         self.right_marks, self.right_weak = branch_marks(self.right_group, 1 << (n - 1))
         # The probe must come before the junction centre, which the axle reaches one sensor
