@@ -27,6 +27,10 @@ from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import EXPLORE, FAST, LEFT, RIGHT, RUNNING, STRAIGHT
 
+TYPE_CHECKING = False  # (typing's, which MicroPython lacks: True for mypy only)
+if TYPE_CHECKING:
+    from linefollow_sim.controller.mission.mission import Mission
+
 HISTORY = 64  # the mask's last changes kept (as the follow phase keeps them)
 SKEW = 0.36  # tan 20 degrees: a branch this far off square is read by angle
 SKEW_ONE_SIDE = 0.7  # tan 35 degrees: the same from one side's stretches alone
@@ -44,7 +48,7 @@ class CrossingPhase(Phase):
         self.weak_from: dict = {}  # way -> where its weak reading began
         self.side_ref: tuple = (0.0, None, None)  # the axle's side offset before the junction
 
-    def begin(self, m, t: float, s: float, begin_s: float | None = None) -> None:
+    def begin(self, m: "Mission", t: float, s: float, begin_s: float | None = None) -> None:
         """The crossing begins; ``begin_s``: it began there already (seen after the fact),
         the line's direction and the side offset read from before that."""
         self.begin_s = m.edge_s if begin_s is None else begin_s
@@ -57,7 +61,7 @@ class CrossingPhase(Phase):
         self.ways = set()
         self.weak_from = {}
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         p = m.p
         f = m.following
         if mask != f.last_mask:  # the mask's changes, for a reading at other angles
@@ -123,7 +127,7 @@ class CrossingPhase(Phase):
             m.go("to_centre")
         return m.hold_axis()
 
-    def side(self, m, way: str, strong: bool, weak: bool) -> bool:
+    def side(self, m: "Mission", way: str, strong: bool, weak: bool) -> bool:
         """Whether this reading shows a branch ``way``, noting it: a strong reading at
         once, a weak one (all of the half but its outermost sensor, also what a line met
         steeply darkens) once it has lasted ``weak_branch_m``."""
@@ -137,7 +141,7 @@ class CrossingPhase(Phase):
             self.ways.add(way)
         return True
 
-    def skewed(self, m, history: list) -> bool:
+    def skewed(self, m: "Mission", history: list) -> bool:
         """Whether a side branch crossed the array askew: where its outermost sensor
         and that one's neighbour (both off the line followed) began to read it lie along
         the travel as a tape square to the line would put them (both at once, or the
@@ -204,7 +208,7 @@ class ToCentrePhase(Phase):
         self.centre_s = centre_s
         self.way = way
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
         if s >= self.centre_s - m.p.brake_lead_m:
             m.begin_turn(self.way)
             return STOP
