@@ -55,7 +55,7 @@ class JunctionEvent:
         """goal, or dead_end, corner, t, cross from the number of ways out."""
         if self.goal:
             return "goal"
-        return KINDS[len(self.ways)]
+        return KINDS[min(len(self.ways), len(KINDS) - 1)]
 
     def as_dict(self) -> dict:
         return {
@@ -102,7 +102,11 @@ def decide(
     arrival = Arrival(x, y, odo.heading_rad, odo.distance_m, seg_m, goal, m.time_model, *geo)
     nav = m.navigator
     choice = nav.choose(ways, arrival)
-    impossible = choice not in (BACK, STOP_HERE) and choice not in ways
+    # A way at an angle the robot read differently now (a degree or two off, or as a
+    # right angle): the turn to that angle looks for the line within its tolerance.
+    impossible = (
+        choice not in (BACK, STOP_HERE) and choice not in ways and not (choice[:1] in "+-" and ways)
+    )
     if choice == STRAIGHT and not impossible:
         m.open_segment(index, ahead_m, side)  # the point is still ahead of the axle
     else:
@@ -115,7 +119,9 @@ def decide(
                 x,
                 y,
                 odo.heading_rad,
-                tuple(w for w in WAYS if w in ways),
+                # the right-angle ways in order, then any angle tokens, left to right
+                tuple(w for w in WAYS if w in ways)
+                + tuple(sorted((w for w in ways if w not in WAYS), key=int, reverse=True)),
                 choice,
                 m.stage,
                 ahead_m,

@@ -15,6 +15,7 @@
 import math
 
 from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.line_sensor import one_dark_run
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, RUNNING
@@ -26,6 +27,8 @@ if TYPE_CHECKING:
 # A weak branch reading counts only if it began with the robot heading along the line (a
 # follower swinging 10 degrees off it on a bend sees a line as steeply as a branch).
 WEAK_HEADING_RAD = math.radians(5.0)
+HISTORY = 64  # the mask's last changes kept while following
+ANGLED_AFTER_M = 0.05  # no angled junction read this soon after a turn (the line left)
 
 
 class FollowPhase(Phase):
@@ -41,6 +44,12 @@ class FollowPhase(Phase):
         self.search_dir = 1
         self.seen_ticks = 0  # readings in a row with the line seen
         self.gap_before: float | None = None  # the gap the last reading broke, if any
+        # The mask's changes while following, (where, mask, rotation), the last HISTORY: what
+        # an angled junction's reading begins with (``mission/angled.py``).
+        self.history: list = []
+        self.last_mask = 0
+        self.split_s: float | None = None  # where the mask last became two dark runs or more
+        self.angled: object = None  # the angled crossing phase, made when first needed
 
     def reset(self) -> None:
         self.gap_start = None
@@ -49,9 +58,27 @@ class FollowPhase(Phase):
         self.weak_s = None
         self.last_offset = 0.0
         self.search_rad = None
+        self.history = []
+        self.split_s = None
 
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
-        if s >= m.ignore_until:
+        if s < m.ignore_until:
+            if self.history:
+                self.history = []
+                self.split_s = None
+        else:
+            if mask != self.last_mask:
+                # Keep the mask's change, and where it became two dark runs or more.
+                self.last_mask = mask
+                history = self.history
+                history.append((m.edge_s, mask, m.odo.rotation_rad))
+                if len(history) > HISTORY:
+                    history.pop(0)
+                if mask and not one_dark_run(mask):
+                    if self.split_s is None:
+                        self.split_s = m.edge_s
+                else:
+                    self.split_s = None
             left, right = mask & m.left_group, mask & m.right_group
             begin_s = None
             after = False  # begun after the fact, from a weak reading now over
@@ -74,6 +101,16 @@ class FollowPhase(Phase):
                     begin_s = self.weak_s
                     after = True
                 self.weak_s = None
+            elif (
+                self.split_s is not None
+                and s >= m.ignore_until + ANGLED_AFTER_M
+                and not m.g.sensor_x_m  # angled ways are read on a row of sensors
+            ):
+                from linefollow_sim.controller.mission.angled import begin_if_split
+
+                cmd = begin_if_split(m, self, t, s, mask, offset)
+                if cmd is not None:
+                    return cmd
             if begin_s is not None:
                 m.crossing.begin(m, t, s, begin_s)
                 if after:  # with the ways the weak reading showed
