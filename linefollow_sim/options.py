@@ -75,29 +75,45 @@ def floor_algorithm(maze: Maze) -> str | None:
     return None
 
 
-def _algorithm_given(options: RunOptions) -> bool:
-    """Whether the user chose the algorithm: a flag, an override or the controller file."""
-    if any(k == "algorithm" for k, _ in options.settings):
+def floor_settings(maze: Maze) -> dict[str, Any]:
+    """The built-in firmware's settings a floor calls for, as an operator sets them for
+    the course in front of the robot (the firmware itself never sees the floor): its
+    algorithm (:func:`floor_algorithm`), and the angled-junction reading on a maze whose
+    ways meet at other angles than right angles."""
+    out: dict[str, Any] = {}
+    algorithm = floor_algorithm(maze)
+    if algorithm is not None:
+        out["algorithm"] = algorithm
+    if maze.graph_known and maze.angled:
+        out["angled_ways"] = True
+    return out
+
+
+def _given(options: RunOptions, key: str) -> bool:
+    """Whether the user set this MissionParams key: a flag, an override or the file."""
+    if any(k == key for k, _ in options.settings):
         return True
-    if any(k == "controller.algorithm" for k, _ in options.overrides):
+    if any(k == "controller." + key for k, _ in options.overrides):
         return True
-    return options.controller_file is not None and "algorithm" in read_toml(options.controller_file)
+    return options.controller_file is not None and key in read_toml(options.controller_file)
 
 
 def build_mission(options: RunOptions, maze: Maze | None = None) -> MissionParams:
     """The built-in firmware's parameters: file, then calibration, settings, overrides.
 
-    Given the ``maze`` and no algorithm chosen by the user, the floor's own
-    (:func:`floor_algorithm`): a circuit is raced, a contest floor followed to its stop box.
+    Given the ``maze``, what the user left unset takes the floor's own settings
+    (:func:`floor_settings`): a circuit is raced, a contest floor followed to its stop
+    box, a maze with angled ways read by angle.
     """
     mission: Any = (
         load_params(MissionParams, options.controller_file)
         if options.controller_file
         else MissionParams()
     )
-    chosen = floor_algorithm(maze) if maze is not None else None
-    if chosen is not None and not _algorithm_given(options):
-        mission = mission.replace(algorithm=chosen)
+    floor = floor_settings(maze) if maze is not None else {}
+    chosen = {k: v for k, v in floor.items() if not _given(options, k)}
+    if chosen:
+        mission = mission.replace(**chosen)
     if options.calibration_file:
         mission = mission.replace(
             distance=load_params(DistanceCalibration, options.calibration_file)

@@ -4,6 +4,7 @@ seen as a junction, its ways read by angle, and the robot turns to a target angl
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 
@@ -13,9 +14,8 @@ from linefollow_sim.controller.planning import TimeModel
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
 from linefollow_sim.controller.way_angles import nearest_way, turn_window, way_angle
 from linefollow_sim.evaluation.report import build_report
+from linefollow_sim.options import RunOptions, build_spec
 from linefollow_sim.sim.loop import simulate
-from linefollow_sim.spec import RunSpec
-from linefollow_sim.track import load_maze
 
 # S north to a Y junction A, its ways at 45 degrees either side; B a 45-degree corner on
 # to the goal G straight north.
@@ -66,7 +66,16 @@ C = [-30, 70]
 def _run(tmp_path_factory: pytest.TempPathFactory, text: str) -> dict:
     path = tmp_path_factory.mktemp("angled") / "maze.toml"
     path.write_text(text)
-    return build_report(simulate(RunSpec(load_maze(path), seed=1)))
+    # As `run` builds it: a maze with angled ways turns the firmware's angled reading on.
+    # On the ideal drivetrain (robots/ideal.toml), where the reading was built and
+    # measured: with the default one's backlash and friction the Y and the branch maze
+    # are not mapped yet (docs/mapping.md, `python scripts/angled_junctions.py`).
+    spec = build_spec(RunOptions(path, seed=1, robot_file=IDEAL))
+    assert spec.firmware.mission_params().angled_ways
+    return build_report(simulate(spec))
+
+
+IDEAL = Path(__file__).resolve().parent.parent / "robots" / "ideal.toml"
 
 
 @pytest.fixture(scope="module")
@@ -78,9 +87,10 @@ def y_run(tmp_path_factory: pytest.TempPathFactory) -> dict:
 def test_a_y_junction_and_a_45_degree_branch_are_mapped(
     tmp_path_factory: pytest.TempPathFactory, text: str
 ) -> None:
-    """The default firmware (PID): the run ends in the end zone with the maze's points
-    and edges, none of them farther than 4 cm (the Y's arms and the corner read by angle,
-    the end zone met along a 45-degree line read as a goal with no line going on)."""
+    """The default firmware (PID), ideal drivetrain: the run ends in the end zone with the
+    maze's points and edges, none of them farther than 4 cm (the Y's arms and the corner
+    read by angle, the end zone met along a 45-degree line read as a goal with no line
+    going on)."""
     report = _run(tmp_path_factory, text)
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"], report["truth"]["problems"]

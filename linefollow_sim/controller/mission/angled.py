@@ -147,7 +147,7 @@ class AngledCrossingPhase(Phase):
             self.turned_sum += rotation_rad - m.axis.held_rad
             self.turned_n += 1
 
-    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> Command:  # noqa: ANN001
+    def step(self, m, t: float, s: float, mask: int, offset: float | None) -> tuple:  # noqa: ANN001
         if mask == m.all_sensors:
             # The whole array dark: the end zone (or a right-angle line), the crossing's.
             m.crossing.begin(m, t, s, m.edge_s)
@@ -203,7 +203,7 @@ def relative_way(angle_rad: float) -> str:
     return angle_way(angle_rad)
 
 
-def read_on(m, t: float, s: float, begin_s: float, mask: int, offset: float | None) -> Command:  # noqa: ANN001, E501
+def read_on(m, t: float, s: float, begin_s: float, mask: int, offset: float | None) -> tuple:  # noqa: ANN001, E501
     """The right-angle crossing that began at ``begin_s`` saw ways at other angles: read
     them on in phase ``angled``, from the mask's changes since ``LOOK_BACK_M`` before."""
     return _begin(m, m.following, t, s, begin_s, mask, offset, begin_s - FEED_BEFORE_M)

@@ -21,7 +21,7 @@ junction and the encoders since), so that segments end and start at the junction
 
 import math
 
-from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.contract import STOP
 from linefollow_sim.controller.line_sensor import one_dark_run
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
@@ -61,7 +61,7 @@ class CrossingPhase(Phase):
         self.ways = set()
         self.weak_from = {}
 
-    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         p = m.p
         f = m.following
         if mask != f.last_mask:  # the mask's changes, for a reading at other angles
@@ -100,8 +100,10 @@ class CrossingPhase(Phase):
             if mask:
                 self.ways.add(STRAIGHT)
             centre_s = 0.5 * (self.begin_s + self.end_s) + m.branch_offset_m
-            if not m.g.sensor_x_m and (
-                mask and not one_dark_run(mask) or self.skewed(m, f.history)
+            if (
+                m.p.angled_ways
+                and not m.g.sensor_x_m
+                and (mask and not one_dark_run(mask) or self.skewed(m, f.history))
             ):
                 # Not a right angle (a second tape beside the one ahead past the crossing,
                 # or a branch askew; not the tape ahead off the middle alone: a curve
@@ -208,7 +210,7 @@ class ToCentrePhase(Phase):
         self.centre_s = centre_s
         self.way = way
 
-    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if s >= self.centre_s - m.p.brake_lead_m:
             m.begin_turn(self.way)
             return STOP

@@ -55,12 +55,18 @@ class EndZonePhase(Phase):
 
     def probe(
         self, m: "Mission", t: float, s: float, mask: int, offset: float | None
-    ) -> Command | None:
+    ) -> tuple | None:
         """Drive the array across the zone; just past its far edge (by the nominal size),
         tape under part of the array, not all of it, is the line going on: the goal is
         a pass-through point with a way straight on. Then decide (None: still crossing)."""
         past = s - self.edge_s - m.p.end_zone_size_m
-        if past >= PROBE_FROM_M and mask and mask != m.all_sensors and self.narrow(m, mask):
+        angled = m.p.angled_ways
+        if (
+            past >= PROBE_FROM_M
+            and mask
+            and mask != m.all_sensors
+            and (not angled or self.narrow(m, mask))
+        ):
             self.line_on = True
         if past < PROBE_TO_M:
             return m.hold_axis()
@@ -69,7 +75,7 @@ class EndZonePhase(Phase):
         goal_ahead = self.edge_s - s + m.g.sensor_offset_m + m.p.end_zone_size_m / 2
         # A line going on is still there at the window's end (a zone met at an angle
         # ends in a corner, as narrow as a line for a centimetre, then nothing).
-        ways = frozenset((STRAIGHT,)) if self.line_on and mask else frozenset()
+        ways = frozenset((STRAIGHT,)) if self.line_on and (mask or not angled) else frozenset()
         self.choice = decide(m, t, ways, goal_ahead, c.axle_side_m(m), goal=True)
         if m.status != RUNNING and m.status != EXPLORED:
             return STOP
@@ -90,7 +96,7 @@ class EndZonePhase(Phase):
                 lo, hi = min(lo, lat[i]), max(hi, lat[i])
         return hi - lo <= 1.5 * m.p.line_width_m
 
-    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if self.probing:
             cmd = self.probe(m, t, s, mask, offset)
             if cmd is not None:
@@ -114,7 +120,7 @@ class ReversePhase(Phase):
     def __init__(self) -> None:
         self.to_s = 0.0  # back the axle up to here (encoder distance)
 
-    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if s > self.to_s:
             forward = m.hold_axis()
             return Command(-forward[1], -forward[0])

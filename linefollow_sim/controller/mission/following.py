@@ -61,7 +61,7 @@ class FollowPhase(Phase):
         self.history = []
         self.split_s = None
 
-    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if s < m.ignore_until:
             if self.history:
                 self.history = []
@@ -104,6 +104,7 @@ class FollowPhase(Phase):
             elif (
                 self.split_s is not None
                 and s >= m.ignore_until + ANGLED_AFTER_M
+                and m.p.angled_ways
                 and not m.g.sensor_x_m  # angled ways are read on a row of sensors
             ):
                 from linefollow_sim.controller.mission.angled import begin_if_split
@@ -166,8 +167,9 @@ class FollowPhase(Phase):
         self.seen_ticks += 1
         self.last_offset = offset
         m.axis.add(s, odo.rotation_rad, offset, odo.x_m, odo.y_m)
-        l_duty, r_duty = m.follower.command(offset, t, m.odo)  # (left, right above: ints)
-        return Command(l_duty, r_duty)
+        # The follower's (left, right) pair as it is: a Command built every follow tick
+        # cost 2.5k instructions (a namedtuple's constructor is a Python function).
+        return m.follower.command(offset, t, m.odo)
 
     def dead_end(self, m: "Mission", s: float, lost_s: float) -> tuple:
         """(ahead_m, axle_side_m): the dead end's point from the axle now, along the

@@ -243,6 +243,7 @@ class Mission:
             self.start_fast_run()
         if self.done or self.waiting_for_start:  # status != RUNNING, without the property
             return STOP
+        cmd: tuple  # a Command, or a plain (left, right) pair (the follow phase's)
         if self.phase == "calibrate":
             cmd = self.calibrating.step(self, frame[1])
         else:

@@ -233,6 +233,13 @@ class MissionParams(Params):
         Param("bangbang", None, "", "conditional rotation on the move", cls=BangBangParams),
         Param("paper", None, "", "the paper's follower: stop, rotate, go", cls=PaperParams),
         _length("line_width_m", 0.019, "tape width the firmware expects (3/4 inch)", hi=0.1),
+        Param(
+            "angled_ways",
+            False,
+            "",
+            "read junctions whose ways meet at other angles than right angles "
+            "(mission/angled.py; run turns it on for a maze with angled ways)",
+        ),
         _length(
             "end_zone_size_m",
             0.12,
@@ -409,6 +416,7 @@ class MissionParams(Params):
     bangbang: BangBangParams
     paper: PaperParams
     line_width_m: float
+    angled_ways: bool
     end_zone_size_m: float
     distance: DistanceCalibration
     distance_estimator: str

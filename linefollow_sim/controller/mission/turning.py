@@ -55,7 +55,7 @@ class StopPhase(Phase):
         self.pending = ""  # the way to turn once stopped; "" after a turn
         self.turn_s = 0.0  # where the robot stood when its last turn began
 
-    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if abs(m.speed.mps) > m.p.stopped_mps:
             return STOP
         if not self.pending:
@@ -111,7 +111,7 @@ class BackUpPhase(Phase):
     def done_for(self, event: int) -> bool:
         return self.event == event
 
-    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if s > self.to_s + 0.001:
             forward = m.hold_axis(m.p.back_up_duty)
             return Command(-forward[1], -forward[0])
@@ -150,7 +150,7 @@ class TurnPhase(Phase):
         self.aim_rad = None
         self.was_blind = self.blind
 
-    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> Command:
+    def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         turned = (m.odo.rotation_rad - self.start_rad) * self.direction
         if turned > self.max_rad:
             return m.fail(f"turn found no line within {math.degrees(self.max_rad):.0f} deg")
