@@ -45,3 +45,16 @@ def test_the_controller_file_wins_over_the_floor(tmp_path: Path) -> None:
     spec = build_spec(RunOptions(CIRCUIT, controller_file=silent))
     assert spec.firmware.mission_params().algorithm == "race"
     assert spec.firmware.mission_params().follower == "bangbang"
+
+
+def test_the_angled_reading_is_on_for_a_maze_with_angled_ways_only(tmp_path: Path) -> None:
+    angled = tmp_path / "y.toml"
+    angled.write_text(
+        'version = 2\nname = "y"\nstart = "S"\ngoal = "B"\n'
+        'edges = [["S", "A"], ["A", "B"], ["A", "C"]]\n'
+        "[points]\nS = [0, 0]\nA = [0, 40]\nB = [30, 70]\nC = [-30, 70]\n"
+    )
+    assert build_spec(RunOptions(angled)).firmware.mission_params().angled_ways
+    assert not build_spec(RunOptions(MAZE)).firmware.mission_params().angled_ways
+    off = RunOptions(angled, overrides=(("controller.angled_ways", False),))
+    assert not build_spec(off).firmware.mission_params().angled_ways
