@@ -1,7 +1,7 @@
 """Mapping hand-made mazes with a Y junction, a 45-degree corner and a 45-degree branch,
 all three followers, over seeds (docs/mapping.md).
 
-    python scripts/angled_junctions.py [--seeds 4] [--harsh] [--workers 2]
+    python scripts/angled_junctions.py [--seeds 4] [--harsh] [--workers 2] [--robot FILE]
 
 The mazes are the ones tests/test_angled_junctions.py maps: ``y`` (a Y junction, its ways
 45 degrees either side, one arm turning north at a 45-degree corner to the goal),
@@ -10,7 +10,8 @@ and ``branch`` (a 45-degree branch off a straight line to the goal). Each is map
 the built-in firmware through ``batch`` (seeds 0..N-1) with the PID, bang-bang and paper
 followers; printed per maze and follower: the runs that end ``ok`` with a correct map,
 and the worst map point error over all runs. ``--harsh``: motor mismatch 8 % and IR
-noise 30 counts.
+noise 30 counts; ``--robot`` a robot file (``robots/ideal.toml``: the drivetrain without
+friction, backlash or tyre slip, where the angled reading was first measured).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import tempfile
 from pathlib import Path
 
 from linefollow_sim import batch
+from linefollow_sim.options import RunOptions
 
 FOLLOWERS = ("pid", "bangbang", "paper")
 HARSH = ["robot.motor.speed_mismatch=0.08", "robot.ir.noise_counts=30"]
@@ -43,6 +45,7 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=4)
     ap.add_argument("--harsh", action="store_true")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--robot", type=Path, help="a robot file (e.g. robots/ideal.toml)")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         paths = []
@@ -52,9 +55,12 @@ def main() -> None:
             paths.append(path)
         follower = "controller.follower=" + ",".join(FOLLOWERS)
         sets = batch.parse_sets([*(HARSH if args.harsh else []), follower])
-        jobs = batch.make_jobs(paths, args.seeds, sets)
+        base = RunOptions(maze=Path("."), robot_file=args.robot)
+        jobs = batch.make_jobs(paths, args.seeds, sets, base=base)
         rows = batch.run_batch(jobs, Path(tmp) / "out", workers=args.workers, progress=False)
     setting = "harsh (motor mismatch 8 %, IR noise 30)" if args.harsh else "default"
+    if args.robot:
+        setting += f", {args.robot}"
     print(f"3 hand-made angled mazes, seeds 0-{args.seeds - 1}, {setting}")
     print(f"{'maze':<8} {'follower':<10} {'ok, map correct':>16} {'worst point cm':>15}")
     for name in MAZES:
