@@ -27,7 +27,8 @@ from types import ModuleType
 #: sensor and its calibration, odometry, the slew limit and wheel speeds, the followers,
 #: the ring buffers and what fills them, the segment recorder, the mission's own step and
 #: its phases at a junction), and the simulator's loop (sim/loop.py: its tick's
-#: bookkeeping in C; the link, which other links derive from, stays Python).
+#: bookkeeping in C; the link, which other links derive from, stays Python, but the
+#: in-process link's tick is a compiled object it holds: sim/link/instep.py).
 #: Not the followers' parameters (follow_params.py): mypyc makes a
 #: class attribute (a Params' ``FIELDS``) an instance slot, unreadable through the class,
 #: unless declared ClassVar (typing: not on MicroPython). Not ``mission/phase.py``: the
@@ -49,6 +50,7 @@ COMPILED_MODULES = (
     "linefollow_sim.controller.mission.turning",
     "linefollow_sim.controller.mission.end_zone",
     "linefollow_sim.sim.loop",
+    "linefollow_sim.sim.link.instep",
 )
 PURE_ENV = "LFS_PURE_CONTROLLER"
 _ROOT = Path(__file__).resolve().parent.parent
