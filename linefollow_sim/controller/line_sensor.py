@@ -43,6 +43,31 @@ PRESENT_THRESHOLD = 150  # above this (or six noise deviations): some tape under
 WEIGHT_FLOOR = 30  # above this (or four noise deviations) a reading weighs in the position
 
 
+class _Sensor:
+    """One sensor's numbers for :meth:`LineSensor.sense`: its floor level (counts) and
+    gain (calibrated units per count), its thresholds (calibrated units) and its lateral
+    position (m). Attributes, not items of a list per quantity: the compiled build reads
+    them as doubles, where a list's item is a boxed float to unbox (docs/performance.md)."""
+
+    def __init__(
+        self,
+        lo: float,
+        gain: float,
+        floor: float,
+        present: float,
+        dark_on: float,
+        dark_off: float,
+        lateral: float,
+    ) -> None:
+        self.lo = lo
+        self.gain = gain
+        self.floor = floor
+        self.present = present
+        self.dark_on = dark_on
+        self.dark_off = dark_off
+        self.lateral = lateral
+
+
 class LineSensor:
     """Turns raw readings into (dark mask, line offset) with a calibration."""
 
@@ -59,28 +84,38 @@ class LineSensor:
         self._dark_s: list[float] = [-1e9] * len(self._hold)  # where each sensor last read dark (m)
         self._dark_rot: list[float] = [0.0] * len(self._hold)  # and the rotation then (rad)
         self._mask = 0
-        self._tuned: list | None = None  # the calibration scale the thresholds were set for
-        self._present: list[float] = []
-        self._floor: list[float] = []
-        self._dark_on: list[float] = []
-        self._dark_off: list[float] = []
+        # Each sensor's numbers, made again when the calibration's floor levels or scale
+        # are other lists than they were made from (its gains follow from the two: the
+        # scale, negated where the floor level is the maximum).
+        self._sensors: list[_Sensor] = []
+        self._made_for: tuple = (None, None)
         # The sum of the calibrated readings, not clipped: how much tape the array sees.
         self.darkness = 0.0
 
-    def _tune(self, scale: list) -> None:
-        """Thresholds per sensor from its noise, in calibrated units."""
+    def _tune(self, lo: list, gain: list, scale: list) -> None:
+        """Each sensor's numbers: the calibration's ``lo`` and ``gain`` (read for
+        ``scale``), and thresholds from its noise, in calibrated units."""
         noise = self.calibration.noise_counts()
-        self._present, self._floor, self._dark_on, self._dark_off = [], [], [], []
-        for k, sd in zip(scale, noise):
-            sd_c = sd * k
-            self._present.append(max(PRESENT_THRESHOLD, 6.0 * sd_c))
-            self._floor.append(max(WEIGHT_FLOOR, 4.0 * sd_c))
+        lateral = self._lateral
+        sensors = []
+        for i in range(len(lateral)):
+            sd_c = noise[i] * scale[i]
             band = min(2.0 * sd_c, 200.0)
-            self._dark_on.append(DARK_THRESHOLD + band)
-            self._dark_off.append(DARK_THRESHOLD - band)
-        self._tuned = scale
+            sensors.append(
+                _Sensor(
+                    lo[i],
+                    gain[i],
+                    max(WEIGHT_FLOOR, 4.0 * sd_c),
+                    max(PRESENT_THRESHOLD, 6.0 * sd_c),
+                    DARK_THRESHOLD + band,
+                    DARK_THRESHOLD - band,
+                    lateral[i],
+                )
+            )
+        self._sensors = sensors
+        self._made_for = (lo, scale)
 
-    def sense(self, raw: tuple, s_m: float = 0.0, rotation_rad: float = 0.0) -> tuple:
+    def sense(self, raw: tuple[float, ...], s_m: float = 0.0, rotation_rad: float = 0.0) -> tuple:
         """(mask, offset): bit i of mask set when sensor i (0 = leftmost) is dark; offset is
         the weighted line position across the array in m, left positive, None if no tape.
         Readings below a sensor's noise floor do not count towards the position.
@@ -91,41 +126,37 @@ class LineSensor:
         if cal.rc:
             raw = cal.linear(raw)
         scale = cal.scale()
-        if scale is not self._tuned:
-            self._tune(scale)
+        # The floor level and signed gain (a light line's readings fall towards it); on a
+        # dark line these are the minimum and scale themselves.
+        lo = cal.origin()
+        gain = cal.gains()
+        made = self._made_for
+        if made[0] is not lo or made[1] is not scale:
+            self._tune(lo, gain, scale)
+        sensors = self._sensors
         previous = self._mask
         mask = 0
         bit = 1
         total = 0.0
         moment = 0.0
-        present, floor, dark_on, dark_off = (
-            self._present,
-            self._floor,
-            self._dark_on,
-            self._dark_off,
-        )
         seen = False
         darkness = 0.0
-        # The floor level and signed gain (a light line's readings fall towards it); on a
-        # dark line these are the minimum and scale themselves. Indexed, not
-        # enumerate(zip(...)): no iterator and no tuple per sensor each tick.
+        # Indexed, not enumerate(zip(...)): no iterator and no tuple per sensor each tick.
         # (Typed for the compiled build: its arithmetic in doubles, as CPython's here.)
-        lo: list[float] = cal.origin()
-        gain: list[float] = cal.gains()
-        lateral = self._lateral
-        for i in range(min(len(raw), len(lateral))):
+        for i in range(min(len(raw), len(sensors))):
+            sensor = sensors[i]
             reading: float = raw[i]
-            c = (reading - lo[i]) * gain[i]
+            c = (reading - sensor.lo) * sensor.gain
             darkness += c
             if c > 1000.0:
                 c = 1000.0
-            if c > floor[i]:
-                w = c - floor[i]
+            if c > sensor.floor:
+                w = c - sensor.floor
                 total += w
-                moment += w * lateral[i]
-                if c > present[i]:
+                moment += w * sensor.lateral
+                if c > sensor.present:
                     seen = True
-            if c > (dark_off[i] if previous & bit else dark_on[i]):
+            if c > (sensor.dark_off if previous & bit else sensor.dark_on):
                 mask |= bit
             bit <<= 1
         self._mask = mask
