@@ -285,6 +285,15 @@ class World:
             return left, right
         return self.left.omega_radps, self.right.omega_radps
 
+    def current_terms(self) -> tuple[float, float, float, Any] | None:
+        """What :meth:`motor_currents_a` computes from, for a caller that computes it
+        inline: (stall current A, left and right no-load speeds rad/s, the compiled core's
+        ``wheels``), where there is no battery sag and the core is compiled; else None."""
+        if self._sag or self._core is None:
+            return None
+        nl_left, nl_right = self._no_load
+        return self.params.motor.stall_current_a, nl_left, nl_right, self._core.wheels
+
     def motor_currents_a(self, left_duty: float, right_duty: float) -> tuple[float, float]:
         """(left, right) motor currents (A) as ``left_duty``, ``right_duty`` take effect
         now (the battery's sag applied), from the motors' speeds: the torque line over

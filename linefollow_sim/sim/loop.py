@@ -206,6 +206,10 @@ class _Run:
         drive_sense, judge, dt = world.drive_sense, self.judge, sim.dt_s
         step, off_line = link.step_frame, self.offline.tick
         n_steps = self.steps_per_tick
+        # The log rows' motor currents computed here where the world allows (its
+        # motor_currents_a's arithmetic, without its call): the terms, or None.
+        terms = world.current_terms()
+        stall_a, nl_left, nl_right, wheels = terms if terms is not None else (0.0, 1.0, 1.0, None)
         # The off-line meter's grid, read here: an on-line tick (nearly all of them) is not
         # handed to the meter, but the last one is, before the next off-line tick.
         near, n_rows, n_cols, ox0, oy1, per_m = self.offline.grid()
@@ -259,6 +263,14 @@ class _Run:
             if logged or not running:
                 if not logged:
                     link.refresh()
+                if wheels is not None:
+                    w_left, _, w_right, _ = wheels()
+                    currents = (
+                        stall_a * (left - w_left / nl_left),
+                        stall_a * (right - w_right / nl_right),
+                    )
+                else:
+                    currents = world.motor_currents_a(left, right)
                 log.record(
                     t,
                     (x, y, heading),
@@ -268,7 +280,7 @@ class _Run:
                     frame[1],
                     self.stage_name,
                     link.pose,
-                    world.motor_currents_a(left, right),
+                    currents,
                 )
             if not running:
                 if not self._stage_over(link, t, x, y):
