@@ -15,7 +15,13 @@ from typing import Any
 
 from linefollow_sim.controller.contract import Command
 from linefollow_sim.sim.link.base import FirmwareFault, check_duties
-from linefollow_sim.sim.link.payload import WallError, pose_value, text_member
+from linefollow_sim.sim.link.payload import (
+    MAX_POSE_M,
+    MAX_TEXT,
+    WallError,
+    pose_value,
+    text_member,
+)
 
 
 def _flag(name: str, v: Any) -> bool:
@@ -41,6 +47,7 @@ class InProcessStep:
         self.done: bool = bool(link.done)
         self.waiting: bool = bool(link.waiting)
         self.stage: Any = link.stage
+        self.phase: Any = None  # the phase last read (the link's is written when it changes)
 
     def step(self, frame: Any, log: bool) -> tuple[float, float]:
         """The frame handed to the firmware as it is (a fresh one each tick: a firmware
@@ -104,8 +111,28 @@ class InProcessStep:
         return l_duty, r_duty
 
     def read_log_members(self) -> None:
-        """The firmware's phase and pose estimate, checked, into the link."""
+        """The firmware's phase and pose estimate, checked, into the link (the usual
+        answers checked inline, as ``text_member`` and ``pose_value`` check them)."""
+        link = self.link
         if self.has_phase:
-            self.link.phase = text_member("phase", self.fw.phase)
+            phase = self.fw.phase
+            if phase is not self.phase:
+                if type(phase) is not str or len(phase) > MAX_TEXT:
+                    phase = text_member("phase", phase)
+                self.phase = phase
+                link.phase = phase
         if self.estimate is not None:
-            self.link.pose = pose_value(self.estimate())
+            pose = self.estimate()
+            if type(pose) is tuple and len(pose) == 3:
+                x, y, h = pose[0], pose[1], pose[2]
+                if (
+                    type(x) is float
+                    and type(y) is float
+                    and type(h) is float
+                    and abs(x) <= MAX_POSE_M
+                    and abs(y) <= MAX_POSE_M
+                    and abs(h) <= MAX_POSE_M
+                ):
+                    link.pose = (x, y, h)
+                    return
+            link.pose = pose_value(pose)
