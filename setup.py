@@ -36,8 +36,10 @@ def controller_extensions() -> list:
         from mypyc.build import mypycify
 
         return mypycify(paths, opt_level="3", group_name="linefollow_sim_controller")
-    except Exception as exc:  # no mypy in the build, or it refuses the source: say so
-        print(f"linefollow-sim: compiled controller not built ({exc}); using pure Python")
+    # No mypy in the build, or it refuses the source (mypyc exits on a type error, e.g.
+    # numpy's stubs missing from an isolated build: SystemExit): say so, install the rest.
+    except (Exception, SystemExit) as exc:
+        print(f"linefollow-sim: compiled controller not built ({exc!r}); using pure Python")
         return []
 
 
