@@ -49,6 +49,14 @@ CURVES = [
 ]
 
 
+def boxes_toml(stop_cm: tuple[int, int]) -> str:
+    """The start box (at the line's start) and the stop box, 25 x 40 cm, heading east."""
+    return "\n".join(
+        f'[[boxes]]\nrole = "{role}"\ncentre = [{x}, {y}]\nsize = [25, 40]\nheading = 0\n'
+        for role, (x, y) in (("start", (20, 30)), ("stop", stop_cm))
+    )
+
+
 def floor_toml(name: str, width: float, fake_gap: float, gap: float, stub: float, text: str) -> str:
     """One floor's TOML text."""
     pts = "\n".join(f"{k} = [{x}, {y}]" for k, (x, y) in POINTS.items())
@@ -62,6 +70,7 @@ def floor_toml(name: str, width: float, fake_gap: float, gap: float, stub: float
     # The fake parallel line: beside D-E, on its right, fake_gap of floor between the tapes.
     fy = round(130 - width - fake_gap, 3)
     decoys = f"[[[115, 72], [{sx:.3f}, {sy:.3f}]], [[150, {fy}], [180, {fy}]]]"
+    boxes = boxes_toml((440, 50))
     return f"""# A line-follower contest's floor (written by scripts/make_contest.py: do not edit).
 # {text}. Run: linefollow-sim run mazes/contest/{name}.toml --algorithm follow --out runs/c
 version = 2
@@ -75,18 +84,7 @@ curves = [{curves}]
 gaps = [{", ".join(gaps)}]
 decoys = {decoys}
 
-[[boxes]]
-role = "start"
-centre = [20, 30]
-size = [25, 40]
-heading = 0
-
-[[boxes]]
-role = "stop"
-centre = [440, 50]
-size = [25, 40]
-heading = 0
-
+{boxes}
 [points]
 {pts}
 """
@@ -122,6 +120,7 @@ def crossing_toml() -> str:
     edges = ", ".join(f'["{a}", "{b}"]' for a, b in CROSS_EDGES)
     curves = ", ".join(f'["{a}", "{b}", "{u}", "{v}"]' for a, b, u, v in CROSS_CURVES)
     text = "19 mm line crossing itself at right angles, a 3 cm gap past the crossing"
+    boxes = boxes_toml((290, -40))
     return f"""# A line-follower contest's floor (written by scripts/make_contest.py: do not edit).
 # {text}. Run: linefollow-sim run mazes/contest/contest_cross.toml --out runs/c
 version = 2
@@ -134,18 +133,7 @@ edges = [{edges}]
 curves = [{curves}]
 gaps = [["X", "V", 12, 3]]
 
-[[boxes]]
-role = "start"
-centre = [20, 30]
-size = [25, 40]
-heading = 0
-
-[[boxes]]
-role = "stop"
-centre = [290, -40]
-size = [25, 40]
-heading = 0
-
+{boxes}
 [points]
 {pts}
 """
