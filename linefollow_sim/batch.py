@@ -147,7 +147,7 @@ def parse_sets(items: Iterable[str]) -> list[tuple[str, list[Any]]]:
     return out
 
 
-def _canonical(key: str, value: Any) -> Any:
+def canonical_value(key: str, value: Any) -> Any:
     """The value as the parameter holds it (``0`` for a float field is ``0.0``); a bad key
     or value is a ParamsError naming it."""
     from linefollow_sim.controller.mission import MissionParams
@@ -195,7 +195,7 @@ def make_jobs(
     for key, vals in sets:
         canonical: list[Any] = []
         for v in vals:
-            c = _canonical(key, v)
+            c = canonical_value(key, v)
             if c not in canonical:
                 canonical.append(c)
         values.append(canonical)

@@ -135,3 +135,17 @@ def test_table_prints_the_fig3_arrays(tmp_path, capsys):
     assert lines["Point"] == ["0", "1", "2", "3", "4", "3", "5", "1", "6", "1", "2", "7"]
     assert lines["Type"] == ["0", "3", "2", "2", "0", "2", "1", "3", "0", "3", "2", "0"]
     assert "1 -> 0, 2, 5, 6" in text  # A -> S, E, C, B
+
+
+def test_run_sets_single_parameters_and_refuses_a_list_or_a_bad_key(tmp_path, capsys):
+    out = tmp_path / "r"
+    argv = ["run", str(MAZES / "corners.toml"), "--out", str(out), "--quiet", "--no-png"]
+    sets = ["--set", "robot.motor.speed_mismatch=0.08", "--set", "controller.follower=bangbang"]
+    assert main(argv + sets) == 0
+    report = json.loads((out / "report.json").read_text())
+    assert report["spec"]["robot"]["motor"]["speed_mismatch"] == 0.08
+    assert report["follower"] == "bangbang"
+    assert main(argv + ["--set", "robot.motor.speed_mismatch=0.08,0.1"]) == 2
+    assert "run takes one value" in capsys.readouterr().err
+    assert main(argv + ["--set", "robot.motor.nope=1"]) == 2
+    assert "unknown parameter 'nope'" in capsys.readouterr().err

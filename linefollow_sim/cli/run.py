@@ -85,10 +85,34 @@ def add_run(sub: argparse._SubParsersAction) -> None:
         default=SimParams().max_time_s,
         help="simulated-time limit, s: a run still going then ends with status timeout",
     )
+    p.add_argument(
+        "--set",
+        dest="sets",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="set one parameter, e.g. robot.motor.speed_mismatch=0.08 (robot.*, controller.*, "
+        "mapping.*, sim.*, maze.imperfections.*; repeat for more; batch sweeps lists)",
+    )
     add_robot_options(p)
     add_builtin_options(p)
     add_firmware_options(p)
     _add_output_options(p)
+
+
+def _overrides(items: list[str]) -> tuple[tuple[str, object], ...]:
+    """``--set KEY=VALUE`` items as the run's dotted overrides, one value each, checked as
+    batch checks its sweeps (a bad key or value names it)."""
+    if not items:
+        return ()
+    from linefollow_sim.batch import canonical_value, parse_sets
+
+    out = []
+    for key, values in parse_sets(items):
+        if len(values) != 1:
+            raise ParamsError(f"--set {key}: run takes one value (batch sweeps a list)")
+        out.append((key, canonical_value(key, values[0])))
+    return tuple(out)
 
 
 def add_rerun(sub: argparse._SubParsersAction) -> None:
@@ -126,6 +150,7 @@ def options_from_args(args: argparse.Namespace) -> RunOptions:
         isolation="in-process" if args.in_process else "auto",
         tick_budget_s=args.tick_budget_ms / 1000,
         settings=builtin_settings(args),
+        overrides=_overrides(getattr(args, "sets", [])),
         sim=sim,
     )
 
