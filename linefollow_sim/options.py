@@ -21,7 +21,7 @@ from linefollow_sim.errors import InputError, ParamsError
 from linefollow_sim.robot.params import RobotParams, load_robot_params
 from linefollow_sim.sim.firmware import check_reference, load_class
 from linefollow_sim.spec import BUILTIN, DEFAULT_TICK_BUDGET_S, FirmwareSpec, RunSpec, SimParams
-from linefollow_sim.toml_params import load_params, read_toml, replace_path
+from linefollow_sim.toml_params import from_mapping, load_params, read_toml, replace_path
 from linefollow_sim.track import load_maze
 from linefollow_sim.track.formats import maze_from_mapping
 from linefollow_sim.track.model import Maze
@@ -89,29 +89,21 @@ def floor_settings(maze: Maze) -> dict[str, Any]:
     return out
 
 
-def _given(options: RunOptions, key: str) -> bool:
-    """Whether the user set this MissionParams key: a flag, an override or the file."""
-    if any(k == key for k, _ in options.settings):
-        return True
-    if any(k == "controller." + key for k, _ in options.overrides):
-        return True
-    return options.controller_file is not None and key in read_toml(options.controller_file)
-
-
 def build_mission(options: RunOptions, maze: Maze | None = None) -> MissionParams:
     """The built-in firmware's parameters: file, then calibration, settings, overrides.
 
-    Given the ``maze``, what the user left unset takes the floor's own settings
+    Given the ``maze``, what the file leaves unset takes the floor's own settings
     (:func:`floor_settings`): a circuit is raced, a contest floor followed to its stop
-    box, a maze with angled ways read by angle.
+    box, a maze with angled ways read by angle. Flags and overrides, applied after, win
+    over both.
     """
-    mission: Any = (
-        load_params(MissionParams, options.controller_file)
-        if options.controller_file
-        else MissionParams()
-    )
+    table: dict[str, Any] = {}
+    mission: Any = MissionParams()
+    if options.controller_file:
+        table = read_toml(options.controller_file)
+        mission = from_mapping(MissionParams, table, str(options.controller_file))
     floor = floor_settings(maze) if maze is not None else {}
-    chosen = {k: v for k, v in floor.items() if not _given(options, k)}
+    chosen = {k: v for k, v in floor.items() if k not in table}
     if chosen:
         mission = mission.replace(**chosen)
     if options.calibration_file:
