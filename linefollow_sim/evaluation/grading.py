@@ -119,45 +119,11 @@ def grade_junctions(
     used = [False] * len(visits)
     events = []
     for ev in junctions:
-        te = ev.t_s
-        xe, ye, he = (float(np.interp(te, t, v)) for v in (x, y, h))
-        cx = xe + ev.ahead_m * math.cos(he)
-        cy = ye + ev.ahead_m * math.sin(he)
-        name, dist = min(
-            ((n, math.hypot(px - cx, py - cy)) for n, (px, py) in maze.points.items()),
-            key=lambda v: v[1],
-        )
-        row: dict = {"point": None, "verdict": "false", "centre_error_cm": None}
-        if ev.goal:
-            # The end zone: not a junction; graded by where its centre was put.
-            gx, gy = maze.points[maze.goal]
-            err = math.hypot(gx - cx, gy - cy)
-            ok = maze.end_zone_distance_m(cx, cy) <= p.match_radius_m / 2
-            row = {
-                "point": maze.goal if ok else None,
-                "verdict": "goal" if ok else "false",
-                "centre_error_cm": round(err * 100, 2),
-            }
-        elif dist <= p.match_radius_m:
-            for i, (vn, tv) in enumerate(visits):
-                if not used[i] and vn == name and abs(tv - te) <= p.time_window_s:
-                    used[i] = True
-                    if maze.is_square(name):
-                        arrival = direction_number(math.cos(he), math.sin(he))
-                        truth = true_ways(maze, name, arrival)
-                    else:  # arrived along the way whose reverse is nearest the heading
-                        back = min(
-                            (abs(wrap_angle(a + math.pi - he)), a) for a, _ in maze.ways_at(name)
-                        )[1]
-                        truth = true_ways_angled(maze, name, back + math.pi)
-                    row = {
-                        "point": name,
-                        "verdict": "ok" if ev.ways == truth else "wrong_type",
-                        "true_ways": list(truth),
-                        "centre_error_cm": round(dist * 100, 2),
-                    }
-                    break
-        row["t_s"] = te
+        he = float(np.interp(ev.t_s, t, h))
+        cx = float(np.interp(ev.t_s, t, x)) + ev.ahead_m * math.cos(he)
+        cy = float(np.interp(ev.t_s, t, y)) + ev.ahead_m * math.sin(he)
+        row = _event_row(maze, ev, (cx, cy, he), visits, used, p)
+        row["t_s"] = ev.t_s
         row["stage"] = ev.stage
         events.append(row)
     # A visit beside a paired event of the same point, close in time, is the same pass.
@@ -171,27 +137,80 @@ def grade_junctions(
             used[i] = True
     out: dict = {"events": events}
     for st in stages:
-        t0, t1 = st.start_s, st.start_s + st.sim_time_s + 1e-9
-        evs = [e for e in events if t0 <= e["t_s"] <= t1]
-        vis = [(v, u) for v, u in zip(visits, used) if t0 <= v[1] <= t1]
-        errors = [
-            e["centre_error_cm"]
-            for e in evs
-            if e["centre_error_cm"] is not None and e["verdict"] != "goal"
-        ]
-        goal_errors = [e["centre_error_cm"] for e in evs if e["verdict"] == "goal"]
-        evs = [e for e in evs if e["verdict"] != "goal"]
-        out[st.name] = {
-            "true": len(vis),
-            "detected": sum(e["verdict"] != "false" for e in evs),
-            "missed": sum(not u for _, u in vis),
-            "false": sum(e["verdict"] == "false" for e in evs),
-            "wrong_type": sum(e["verdict"] == "wrong_type" for e in evs),
-            "max_centre_error_cm": max(errors) if errors else None,
-            "missed_points": [vn for (vn, _), u in vis if not u],
-            "goal_error_cm": max(goal_errors) if goal_errors else None,
-        }
+        out[st.name] = _stage_counts(st, events, visits, used)
     return out
+
+
+def _event_row(
+    maze: Maze,
+    ev: EventRecord,
+    centre: tuple[float, float, float],
+    visits: list[tuple[str, float]],
+    used: list[bool],
+    p: GradingParams,
+) -> dict:
+    """One firmware event against the truth: the end zone by where its centre was put, a
+    junction by the nearest point's unused visit within the time window (``used`` marked),
+    else ``false``. ``centre``: the event's junction centre (m) and the heading (rad)."""
+    cx, cy, he = centre
+    name, dist = min(
+        ((n, math.hypot(px - cx, py - cy)) for n, (px, py) in maze.points.items()),
+        key=lambda v: v[1],
+    )
+    if ev.goal:
+        # The end zone: not a junction; graded by where its centre was put.
+        gx, gy = maze.points[maze.goal]
+        ok = maze.end_zone_distance_m(cx, cy) <= p.match_radius_m / 2
+        return {
+            "point": maze.goal if ok else None,
+            "verdict": "goal" if ok else "false",
+            "centre_error_cm": round(math.hypot(gx - cx, gy - cy) * 100, 2),
+        }
+    if dist <= p.match_radius_m:
+        for i, (vn, tv) in enumerate(visits):
+            if not used[i] and vn == name and abs(tv - ev.t_s) <= p.time_window_s:
+                used[i] = True
+                if maze.is_square(name):
+                    arrival = direction_number(math.cos(he), math.sin(he))
+                    truth = true_ways(maze, name, arrival)
+                else:  # arrived along the way whose reverse is nearest the heading
+                    back = min(
+                        (abs(wrap_angle(a + math.pi - he)), a) for a, _ in maze.ways_at(name)
+                    )[1]
+                    truth = true_ways_angled(maze, name, back + math.pi)
+                return {
+                    "point": name,
+                    "verdict": "ok" if ev.ways == truth else "wrong_type",
+                    "true_ways": list(truth),
+                    "centre_error_cm": round(dist * 100, 2),
+                }
+    return {"point": None, "verdict": "false", "centre_error_cm": None}
+
+
+def _stage_counts(
+    st: StageResult, events: list[dict], visits: list[tuple[str, float]], used: list[bool]
+) -> dict:
+    """One stage's counts over the events and visits inside its time span."""
+    t0, t1 = st.start_s, st.start_s + st.sim_time_s + 1e-9
+    evs = [e for e in events if t0 <= e["t_s"] <= t1]
+    vis = [(v, u) for v, u in zip(visits, used) if t0 <= v[1] <= t1]
+    errors = [
+        e["centre_error_cm"]
+        for e in evs
+        if e["centre_error_cm"] is not None and e["verdict"] != "goal"
+    ]
+    goal_errors = [e["centre_error_cm"] for e in evs if e["verdict"] == "goal"]
+    evs = [e for e in evs if e["verdict"] != "goal"]
+    return {
+        "true": len(vis),
+        "detected": sum(e["verdict"] != "false" for e in evs),
+        "missed": sum(not u for _, u in vis),
+        "false": sum(e["verdict"] == "false" for e in evs),
+        "wrong_type": sum(e["verdict"] == "wrong_type" for e in evs),
+        "max_centre_error_cm": max(errors) if errors else None,
+        "missed_points": [vn for (vn, _), u in vis if not u],
+        "goal_error_cm": max(goal_errors) if goal_errors else None,
+    }
 
 
 def stage_route(maze: Maze, grading: dict, stage: str) -> list[str]:
