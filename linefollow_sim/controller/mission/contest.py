@@ -104,6 +104,44 @@ class FollowNavigator(Navigator):
 WIDE = 1e9  # _position: a run too wide to be the line (hold the heading, keep the track)
 
 
+def nearest_runs(lateral: list, mask: int, track: float, prefer: int, window: float) -> tuple:
+    """The runs of dark sensors in ``mask`` as (distance from ``track``, high, low, first,
+    last) (m, left +; sensor indices): the nearest, the next (or None each) and how many
+    runs there are. ``prefer`` (+1 left, after backing out of a stub): a run within twice
+    ``window`` ranks by how far it lies on the other side instead."""
+    n = len(lateral)
+    best = second = None
+    runs = 0
+    i = 0
+    while i < n:
+        if not mask >> i & 1:
+            i += 1
+            continue
+        j = i
+        while j + 1 < n and mask >> (j + 1) & 1:
+            j += 1
+        hi, lo = max(lateral[i], lateral[j]), min(lateral[i], lateral[j])
+        d = max(0.0, lo - track, track - hi)
+        if prefer and d <= 2 * window:  # after backing out of a stub
+            d = -prefer * 0.5 * (hi + lo)  # the run farthest on the other side
+        if best is None or d < best[0]:
+            second, best = best, (d, hi, lo, i, j)
+        elif second is None or d < second[0]:
+            second = (d, hi, lo, i, j)
+        runs += 1
+        i = j + 1
+    return best, second, runs
+
+
+def middle_run(lateral: list, mask: int) -> float | None:
+    """The offset (m, left +) of the dark sensor nearest the array's centre, or None."""
+    best = None
+    for i in range(len(lateral)):
+        if mask >> i & 1 and (best is None or abs(lateral[i]) < abs(best)):
+            best = lateral[i]
+    return best
+
+
 class ContestPhase(Phase):
     name = "contest"
 
@@ -141,33 +179,13 @@ class ContestPhase(Phase):
         if lateral is None:
             lateral = self.lateral = m.g.lateral_offsets_m()
         window = m.p.contest.window_m * (1 if self.gap_from is None else 2)
-        n = len(lateral)
-        best = second = None  # (distance, high, low, ...) of the nearest run and the next
-        runs = 0
-        i = 0
-        while i < n:
-            if not mask >> i & 1:
-                i += 1
-                continue
-            j = i
-            while j + 1 < n and mask >> (j + 1) & 1:
-                j += 1
-            hi, lo = max(lateral[i], lateral[j]), min(lateral[i], lateral[j])
-            d = max(0.0, lo - self.track, self.track - hi)
-            if self.prefer and d <= 2 * window:  # after backing out of a stub
-                d = -self.prefer * 0.5 * (hi + lo)  # the run farthest on the other side
-            if best is None or d < best[0]:
-                second, best = best, (d, hi, lo, i, j)
-            elif second is None or d < second[0]:
-                second = (d, hi, lo, i, j)
-            runs += 1
-            i = j + 1
+        best, second, runs = nearest_runs(lateral, mask, self.track, self.prefer, window)
         if best is None or best[0] > window:
             return None
         _, hi, lo, i, j = best
         if second is not None and second[0] <= 3 * window:  # two tapes: a fork, a decoy
             self._fork(m, s, 1 if second[1] + second[2] > hi + lo else -1)
-        pitch = abs(lateral[0] - lateral[-1]) / max(1, n - 1)
+        pitch = abs(lateral[0] - lateral[-1]) / max(1, len(lateral) - 1)
         width = m.p.line_width_m
         if hi - lo > 2 * width + pitch:
             return WIDE  # more than a line and a stub: a box edge met askew, or its tail
@@ -184,15 +202,6 @@ class ContestPhase(Phase):
             left = self.prefer > 0
         self._fork(m, s, -1 if left else 1)
         return a if left else b
-
-    def _middle(self, m, mask: int) -> float | None:  # noqa: ANN001
-        """The middle of the dark run nearest the array's centre (m, left +), or None."""
-        lateral = self.lateral or m.g.lateral_offsets_m()
-        best = None
-        for i in range(len(lateral)):
-            if mask >> i & 1 and (best is None or abs(lateral[i]) < abs(best)):
-                best = lateral[i]
-        return best
 
     def _fork(self, m, s: float, side: int) -> None:  # noqa: ANN001
         """Other tape beside the line, on ``side`` (+1 left): where a fork began. A new
@@ -329,7 +338,11 @@ class ContestPhase(Phase):
         """A tick of backing out of a stub (:mod:`.stub_back_out`); None when back on the
         line, which is then followed afresh."""
         out = self.out
-        mid = self._middle(m, mask) if out.stage == SEARCH else None
+        mid = (
+            middle_run(self.lateral or m.g.lateral_offsets_m(), mask)
+            if out.stage == SEARCH
+            else None
+        )
         cmd = out.step(m, self.fork_pose, self.prefer, mid)  # type: ignore[arg-type]
         if cmd is not None or out.stage is not None:
             return cmd
