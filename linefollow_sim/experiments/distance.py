@@ -385,6 +385,26 @@ def _apart_from_length(values: list[float], lengths: list[float]) -> float:
     return float(np.std(np.array(values) - design @ coef))
 
 
+def _least_squares_c(
+    corrected: list[tuple[float, Segment]], cal: DistanceCalibration, wheel: str
+) -> float:
+    """Eq. (1)'s (``wheel`` left) or eq. (2)'s C by least squares over the lines:
+    D = C W_lin + F_L N_outer, so C = sum(a (L - b)) / sum(a^2)."""
+    num = den = 0.0
+    for length, seg in corrected:
+        if wheel == "left":
+            a = linear_part_m(seg.left_m, cal.f_lc_m, cal.k_m, seg.n_right, seg.n_left, seg.n_left)
+            b = cal.f_ll_m * seg.n_right
+        else:
+            a = linear_part_m(
+                seg.right_m, cal.f_rc_m, cal.k_m, seg.n_right, seg.n_left, seg.n_right
+            )
+            b = cal.f_rl_m * seg.n_left
+        num += a * (length - b)
+        den += a * a
+    return num / den
+
+
 def fit_calibration(
     measured: list[tuple[float, Segment]],
     base: DistanceCalibration,
@@ -440,25 +460,10 @@ def fit_calibration(
         raw_scale=sum(r * L for r, L in zip(raws, lengths)) / sum(r * r for r in raws),
     )
 
-    def least_squares_c(wheel: str) -> float:
-        # D = C * W_lin + F_L * N_outer  ->  C = sum(a (L - b)) / sum(a^2)
-        num = den = 0.0
-        for length, seg in corrected:
-            if wheel == "left":
-                a = linear_part_m(
-                    seg.left_m, cal.f_lc_m, cal.k_m, seg.n_right, seg.n_left, seg.n_left
-                )
-                b = cal.f_ll_m * seg.n_right
-            else:
-                a = linear_part_m(
-                    seg.right_m, cal.f_rc_m, cal.k_m, seg.n_right, seg.n_left, seg.n_right
-                )
-                b = cal.f_rl_m * seg.n_left
-            num += a * (length - b)
-            den += a * a
-        return num / den
-
-    cal = cal.replace(c_left=least_squares_c("left"), c_right=least_squares_c("right"))
+    cal = cal.replace(
+        c_left=_least_squares_c(corrected, cal, "left"),
+        c_right=_least_squares_c(corrected, cal, "right"),
+    )
     # The fitted C make eqs. (1) and (2) unbiased on the calibration lines.
     bias_left = fmean(eq1_left_m(s.left_m, s.n_right, s.n_left, cal) - L for L, s in corrected)
     bias_right = fmean(eq2_right_m(s.right_m, s.n_right, s.n_left, cal) - L for L, s in corrected)
