@@ -21,6 +21,7 @@ from typing import Any
 
 from linefollow_sim.errors import MazeFormatError
 from linefollow_sim.track.boxes import ROLES, START, STOP, Box
+from linefollow_sim.track.formats.keys import unknown_keys_text
 
 BOX_KEYS = {"role", "centre", "size", "heading"}
 MAX_BOX_CM = 500.0  # a box larger than 5 m is a typo
@@ -72,7 +73,9 @@ def box_roles(data: dict[str, Any], where: str) -> list[str]:
             raise MazeFormatError(f"{where}: '{key}' must be a table (role, centre, size, heading)")
         unknown = sorted(set(b) - BOX_KEYS)
         if unknown:
-            raise MazeFormatError(f"{where}: '{key}': unknown key(s): {', '.join(unknown)}")
+            raise MazeFormatError(
+                f"{where}: '{key}': unknown key(s): {unknown_keys_text(unknown, BOX_KEYS)}"
+            )
         missing = [k for k in ("role", "centre", "size") if k not in b]
         if missing:
             raise MazeFormatError(f"{where}: '{key}' needs {', '.join(missing)}")

@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 
 from linefollow_sim.errors import MazeFormatError
+from linefollow_sim.track.formats.keys import unknown_keys_text
 from linefollow_sim.track.model import Maze
 
 KEYS = {
@@ -208,7 +209,9 @@ def _image_path(data: dict[str, Any], source: str) -> Path:
     where = source
     unknown = sorted(set(data) - KEYS)
     if unknown:
-        raise MazeFormatError(f"{where}: unknown key(s) for an image track: {', '.join(unknown)}")
+        raise MazeFormatError(
+            f"{where}: unknown key(s) for an image track: {unknown_keys_text(unknown, KEYS)}"
+        )
     for key in ("name", "image", "mm_per_px", "start", "finish"):
         if key not in data:
             raise MazeFormatError(f"{where}: an image track needs '{key}'")
@@ -311,6 +314,12 @@ def track_from_mapping(data: dict[str, Any], source: str) -> Maze:
     boxes = _boxes(data, where, picture, (sx, sy, sdeg))
     if not laps and zone <= 0 and not any(b.role == "stop" for b in boxes):
         raise MazeFormatError(f"{where}: no end zone and no laps: a run could never finish")
+    if not laps and not boxes and max(abs(sx - fx), abs(sy - fy)) <= zone / 2:
+        raise MazeFormatError(
+            f"{where}: 'finish' ({fx:g}, {fy:g}) cm: its {zone:g} cm end zone covers the start "
+            f"({sx:g}, {sy:g}) cm, so the robot would start in it: put the finish farther along "
+            "the line, or make 'end_zone_size' smaller"
+        )
     line = _num(data, "line_width", where, 0.3, 6.0) if "line_width" in data else 1.9
     floor_r, tape_r = _reflectances(data, where, dark)
     cm = 0.01

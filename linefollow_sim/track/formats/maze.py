@@ -30,6 +30,7 @@ from collections import deque
 from typing import Any
 
 from linefollow_sim.errors import MazeFormatError
+from linefollow_sim.track.formats.keys import unknown_keys_text
 from linefollow_sim.track.model import Maze, direction_number
 from linefollow_sim.track.spatial import SpatialGrid
 
@@ -638,14 +639,19 @@ def graph_maze_from_mapping(data: dict[str, Any], source: str = "<memory>") -> M
     """Validate a parsed v1/v2 maze table (points, edges, curves) and build the
     :class:`Maze` (SI units)."""
     where = source
-    unknown = sorted(
-        set(data)
-        - set(REQUIRED_KEYS)
-        - set(OPTIONAL_KEYS)
-        - {"description", "imperfections", "version", "curves", "boxes", "gaps", "decoys"}
+    known = (
+        set(REQUIRED_KEYS)
+        | set(OPTIONAL_KEYS)
+        | {"description", "imperfections", "version", "curves", "boxes", "gaps", "decoys"}
     )
+    unknown = sorted(set(data) - known)
     if unknown:
-        raise MazeFormatError(f"{where}: unknown key(s): {', '.join(unknown)}")
+        from linefollow_sim.track.formats.image import KEYS as IMAGE_KEYS
+
+        hint = ""
+        if set(unknown) & (IMAGE_KEYS - known):  # mm_per_px, threshold, ... without image
+            hint = ' (an image track names its picture: image = "FILE.png")'
+        raise MazeFormatError(f"{where}: unknown key(s): {unknown_keys_text(unknown, known)}{hint}")
     missing = [k for k in REQUIRED_KEYS if k not in data]
     if missing:
         raise MazeFormatError(f"{where}: missing required key(s): {', '.join(missing)}")
