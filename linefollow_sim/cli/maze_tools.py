@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from linefollow_sim.cli.common import EXIT_BAD_INPUT, EXIT_OK, HelpFormatter
 from linefollow_sim.errors import InputError
@@ -47,21 +47,59 @@ def cmd_check(args: argparse.Namespace) -> int:
             bad += 1
             print(f"linefollow-sim: error: {exc}", file=sys.stderr)
             continue
-        print(json.dumps(summary) if args.json else format_summary(summary))
+        text = format_summary(summary)
+        if "end_zone_check" in summary and not summary["end_zone_check"]["ok"]:
+            text += f"\n  end zone: {summary['end_zone_check']['text']}"
+        print(json.dumps(summary) if args.json else text)
     return EXIT_BAD_INPUT if bad else EXIT_OK
 
 
 def _check_start_pose(maze: Maze, summary: dict) -> None:
     """Add the start-pose check to ``summary``; a start off the line or heading across
-    it is bad input (InputError naming the file)."""
+    it is bad input (InputError naming the file). Add the end-zone check too."""
     from linefollow_sim.track.raster import rasterise
     from linefollow_sim.track.start_check import check_start
 
-    start = check_start(maze, rasterise(maze))
+    floor = rasterise(maze)
+    start = check_start(maze, floor)
     summary["start_check"] = start.as_dict() | {"text": start.text()}
     if not start.ok:
         x, y, _ = maze.start_pose()
         raise InputError(f"{maze.source}: 'start' ({x * 100:g}, {y * 100:g}) cm: {start.text()}")
+    _check_end_zone_drawn(maze, floor, summary)
+
+
+END_ZONE_MIN_TAPE = 0.5  # of the square's area: less, and the picture holds no end zone
+
+
+def _check_end_zone_drawn(maze: Maze, floor: Any, summary: dict) -> None:
+    """An image track's end zone is the picture's, not drawn by the simulator: say so
+    (``summary["end_zone_check"]``) when under half of its square is tape. The built-in
+    firmware finds the end zone by the whole array seeing line, so it never stops there;
+    a firmware of one's own may still stop in the square, so this is a note, not an error."""
+    if maze.laps or maze.stop_box is not None or maze.end_zone_size_m <= 0:
+        return
+    x0, y0, x1, y1 = maze.end_zone_box_m()
+    c0, r0 = floor.world_to_pixel(x0, y1)
+    c1, r1 = floor.world_to_pixel(x1, y0)
+    rows, cols = floor.shape
+    c0, c1 = max(0, int(c0)), min(cols, int(c1))
+    r0, r1 = max(0, int(r0)), min(rows, int(r1))
+    square = floor.coverage[r0:r1, c0:c1]
+    share = float((square > 127).mean()) if square.size else 0.0
+    ok = share >= END_ZONE_MIN_TAPE
+    gx, gy = maze.points[maze.goal]
+    text = (
+        f"{share:.0%} of the {maze.end_zone_size_m * 100:g} cm square at ({gx * 100:g}, "
+        f"{gy * 100:g}) cm ('finish') is line in the picture"
+    )
+    if not ok:
+        text += (
+            ": the built-in firmware finds an end zone by its whole array seeing line, and "
+            "will not stop there (it ends goal_not_found); draw the square into the image, "
+            "or move 'finish' onto it"
+        )
+    summary["end_zone_check"] = {"ok": ok, "tape_share": round(share, 3), "text": text}
 
 
 def add_show(sub: argparse._SubParsersAction) -> None:

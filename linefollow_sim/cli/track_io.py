@@ -5,9 +5,11 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
+import re
 from pathlib import Path
 
-from linefollow_sim.cli.common import EXIT_BAD_INPUT, EXIT_OK, HelpFormatter, bounded_float
+from linefollow_sim.cli.common import EXIT_OK, HelpFormatter, bounded_float
 from linefollow_sim.errors import InputError
 
 
@@ -39,7 +41,11 @@ def add_import(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, required=True, help="track file to write (.toml)")
     p.add_argument("--width-mm", type=bounded_float(3, 60, "--width-mm"), default=19.0)
     p.add_argument(
-        "--units", choices=("mm", "cm"), default="mm", help="of a points file (DXF: if unset)"
+        "--units",
+        choices=("mm", "cm"),
+        default=None,
+        help="of a points file (default: its header's, x_mm or x_cm, else mm; DXF: if the "
+        "drawing says none)",
     )
     p.add_argument("--closed", action="store_true", help="join the last point to the first")
     p.add_argument("--laps", type=int, default=None, help="closed lines: laps (default 3)")
@@ -62,6 +68,44 @@ def add_import(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--name", default=None, help="the track's name (default: the file's stem)")
 
 
+_HEADER_UNIT = re.compile(r"(?:^|[_(\[])(mm|cm|m)[)\]]?$")
+
+
+def _points_units(source: Path, given: str | None) -> str:
+    """The units of a points file: ``--units``, else its header's (``x_cm, y_cm``), else
+    mm. A header naming other units than ``--units`` is an error: one of them is wrong."""
+    header: str | None = None
+    if source.suffix.lower() not in (".svg", ".dxf") and source.is_file():
+        try:
+            with source.open(encoding="utf-8-sig") as fh:
+                for _ in range(1000):  # comments first, then the header or a point
+                    body = fh.readline(4096).split("#", 1)[0].strip()
+                    if body:
+                        header = None if any(c.isdigit() for c in body) else body
+                        break
+        except (OSError, UnicodeDecodeError):
+            header = None  # the reader says what is wrong with the file
+    units = set()
+    for field in re.split(r"[,;\s]+", header or ""):
+        found = _HEADER_UNIT.search(field.strip().strip("\"'").lower())
+        if found:
+            units.add(found.group(1))
+    if len(units) != 1:
+        return given or "mm"
+    said = units.pop()
+    if said == "m":
+        raise InputError(
+            f"{source}: its header ({header!r}) gives metres; import reads mm or cm "
+            "(--units): write the points in mm or cm"
+        )
+    if given is not None and given != said:
+        raise InputError(
+            f"{source}: its header ({header!r}) says {said}, --units says {given}: drop "
+            "--units or correct the header"
+        )
+    return said
+
+
 def cmd_import(args: argparse.Namespace) -> int:
     from linefollow_sim.track import load_maze
     from linefollow_sim.track.centreline import read_centre_line
@@ -72,6 +116,7 @@ def cmd_import(args: argparse.Namespace) -> int:
     out: Path = args.out
     if out.suffix.lower() != ".toml":
         raise InputError(f"--out {out}: a track file is TOML; name it .toml")
+    args.units = _points_units(args.source, args.units)
     line = read_centre_line(args.source, args.units)
     if args.closed and not line.closed:
         line = dataclasses.replace(line, closed=True)
@@ -85,6 +130,16 @@ def cmd_import(args: argparse.Namespace) -> int:
         light_line=args.white_on_black,
         markers=tuple(args.marker),
     )
+    if not line.closed and opt.end_zone_m > 0:
+        (x0, y0), (x1, y1) = line.points[0], line.points[-1]
+        if max(abs(x1 - x0), abs(y1 - y0)) <= opt.end_zone_m / 2:
+            raise InputError(
+                f"{args.source}: the line's first point lies inside the {args.end_zone_cm:g} cm "
+                f"end zone drawn at its last point ({math.dist((x0, y0), (x1, y1)) * 100:.1f} cm "
+                "away): the robot would start in it; give a longer line, a smaller "
+                "--end-zone-cm, or --closed for a circuit (check --units: now "
+                f"{args.units})"
+            )
     png, track = write_track(line, out, opt, args.name)
     maze = load_maze(out)  # what a run will read: the file as written
     start = check_start(maze, rasterise(maze))
@@ -94,7 +149,18 @@ def cmd_import(args: argparse.Namespace) -> int:
         f"{out}: {len(track.points)} points, {line.length_m() * 100:.1f} cm ({kind}); "
         f"{png.name} {cols} x {rows} px; {start.text()}"
     )
-    return EXIT_OK if start.ok else EXIT_BAD_INPUT
+    if not start.ok:
+        where = (
+            "a closed line starts on its first point: list the points from the middle of a "
+            "straight, not from a corner"
+            if line.closed
+            else "the start is the line's first point, heading along its first centimetre"
+        )
+        raise InputError(
+            f"{out}: written, but its start fails the check: {start.text()} ({where}; or "
+            f"set 'start' in {out.name} by hand)"
+        )
+    return EXIT_OK
 
 
 def add_export(sub: argparse._SubParsersAction) -> None:
