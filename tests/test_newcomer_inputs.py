@@ -181,3 +181,18 @@ def test_a_closed_line_listed_from_a_corner_says_how_to_list_it(
     assert "not along the line" in captured.err and "middle of a straight" in captured.err
     src = _write(tmp_path, "triangle2.csv", "0,250\n0,500\n500,500\n0,0\n0,250\n")
     assert _import(tmp_path, src)[0] == 0  # the same triangle from mid-side
+
+
+def test_a_usage_error_is_its_line_not_the_whole_usage_block(
+    tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    maze = _write(tmp_path, "mine.toml", MAZE)
+    with pytest.raises(SystemExit) as info:
+        main(["run", str(maze), "--seed", "-1", "--out", str(tmp_path / "o")])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("linefollow-sim run: error: argument --seed: a seed is a whole number")
+    assert "usage:" not in err and "linefollow-sim run --help" in err
+    with pytest.raises(SystemExit):
+        main(["nonsense"])  # the top level still lists the commands
+    assert "usage: linefollow-sim" in capsys.readouterr().err

@@ -11,6 +11,7 @@ import contextlib
 import os
 import sys
 import warnings
+from typing import NoReturn
 
 from linefollow_sim import __version__
 from linefollow_sim.cli import maze_tools, params_cmd, run, section_v, tools, track_io
@@ -51,8 +52,18 @@ class _VersionAction(argparse.Action):
         parser.exit()
 
 
+class _Parser(argparse.ArgumentParser):
+    """A subcommand's usage error is its one line and where to read on: argparse would
+    print the whole usage block first (19 lines for ``run``), the error under it."""
+
+    def error(self, message: str) -> NoReturn:
+        if self._subparsers is not None:  # the top level: its usage names the commands
+            super().error(message)
+        self.exit(2, f"{self.prog}: error: {message}\n(`{self.prog} --help` lists the options)\n")
+
+
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="linefollow-sim",
         description="Simulate a line-maze robot (Sakib et al.'s algorithms) in 2D physics.",
     )
