@@ -196,3 +196,24 @@ def test_a_usage_error_is_its_line_not_the_whole_usage_block(
     with pytest.raises(SystemExit):
         main(["nonsense"])  # the top level still lists the commands
     assert "usage: linefollow-sim" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("start = [30, 15]", "'start' must be a list of 3 numbers [x_cm, y_cm, heading_deg]"),
+        ("end_zone_size = true", "'end_zone_size' must be a finite number, got true"),
+        ("laps = -1", "'laps' must be from 0 to 1000, got -1\n"),
+    ],
+)
+def test_image_track_errors_say_what_the_file_says_and_what_it_needs(
+    tmp_path: Path, line: str, message: str
+) -> None:
+    _line_image(tmp_path, end_zone=True)
+    body = _image_track(tmp_path, "[30, 60]").read_text()
+    key = line.split(" ", 1)[0]
+    body = "".join(ln + "\n" for ln in body.splitlines() if not ln.startswith(key + " "))
+    path = _write(tmp_path, "track.toml", body + line + "\n")
+    with pytest.raises(MazeFormatError) as info:
+        load_maze(path)
+    assert message in str(info.value) + "\n"

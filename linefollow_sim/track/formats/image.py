@@ -182,24 +182,37 @@ def _finite(v: Any) -> float | None:
     return x if math.isfinite(x) else None
 
 
+def _toml(value: Any) -> str:
+    """A value as the file spells it (``true``, not Python's ``True``), at most 40 characters."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return f"{value!r:.40}"
+
+
 def _num(data: dict[str, Any], key: str, where: str, lo: float, hi: float) -> float:
     v = _finite(data[key])
     if v is None:
-        raise MazeFormatError(f"{where}: '{key}' must be a finite number, got {data[key]!r:.40}")
+        raise MazeFormatError(f"{where}: '{key}' must be a finite number, got {_toml(data[key])}")
     if not lo <= v <= hi:
-        raise MazeFormatError(f"{where}: '{key}' must be from {lo:g} to {hi:g}, got {v!r}")
+        raise MazeFormatError(f"{where}: '{key}' must be from {lo:g} to {hi:g}, got {v:g}")
     return v
+
+
+_PAIR_SHAPE = {"start": "[x_cm, y_cm, heading_deg]", "finish": "[x_cm, y_cm]"}
 
 
 def _pair(data: dict[str, Any], key: str, where: str, n: int) -> list[float]:
     v = data.get(key)
     if not isinstance(v, list) or len(v) != n:
-        raise MazeFormatError(f"{where}: '{key}' must be a list of {n} numbers")
+        shape = f" {_PAIR_SHAPE[key]}" if key in _PAIR_SHAPE else ""
+        raise MazeFormatError(
+            f"{where}: '{key}' must be a list of {n} numbers{shape}, got {_toml(v)}"
+        )
     out = []
     for i, x in enumerate(v):
         f = _finite(x)
         if f is None:
-            raise MazeFormatError(f"{where}: '{key}'[{i}] must be a finite number, got {x!r:.40}")
+            raise MazeFormatError(f"{where}: '{key}'[{i}] must be a finite number, got {_toml(x)}")
         out.append(f)
     return out
 
