@@ -118,6 +118,16 @@ def test_the_summary_line_has_the_competitions_numbers(tmp_path, capsys):
     assert report["end"]["status"] == "ok" and report["end"]["stage"] == "fast"
 
 
+def test_the_summary_names_a_race_or_a_follow_by_what_the_robot_did():
+    from linefollow_sim.cli.run import summary_line
+
+    base = {"maze": "m", "status": "ok", "reason": "", "explore": {"sim_time_s": 14.2,
+            "distance_cm": 608.0}, "sim_time_s": 14.2, "wall_time_s": 0.2}  # fmt: skip
+    for algorithm, label in (("follow", "follow"), ("race", "run"), ("mapping", "explore")):
+        line = summary_line({**base, "algorithm": algorithm}, Path("o"))
+        assert f"m: ok; {label} 14.2 s 608 cm" in line, (algorithm, line)
+
+
 def test_a_failed_run_says_where_it_ended_in_the_line_the_report_and_the_png(tmp_path, capsys):
     out = tmp_path / "o"
     assert main(["run", str(MAZES / "tree_deep.toml"), "--max-time", "5", "--out", str(out)]) == 1

@@ -214,7 +214,9 @@ def summary_line(report: dict[str, Any], out: Path) -> str:
             where += f" on edge {a}-{b} ({end['off_line_cm']:.1f} cm off its line)"
         parts.append(where)
     ex = report["explore"]
-    stages = [f"explore {ex['sim_time_s']:.1f} s {ex['distance_cm']:.0f} cm"]
+    # The report's "explore" stage is the whole run for a race or a follow: say which.
+    label = {"race": "run", "follow": "follow"}.get(report.get("algorithm", ""), "explore")
+    stages = [f"{label} {ex['sim_time_s']:.1f} s {ex['distance_cm']:.0f} cm"]
     fast = report.get("fast_run")
     if fast:
         stages.append(f"fast run {fast['sim_time_s']:.1f} s {fast['distance_cm']:.0f} cm")

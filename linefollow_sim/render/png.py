@@ -310,6 +310,8 @@ def legend_items(log: RunLog, report: dict | None, maze: Maze) -> list[tuple[str
             if stage not in present:
                 continue
             text = STAGE_LABEL.get(stage, stage)
+            if stage == "explore" and (report or {}).get("algorithm") == "follow":
+                text = "follow"  # the whole run: a contest floor's line, start to stop box
             part = (report or {}).get(STAGE_TIME_KEY.get(stage, ""))
             if isinstance(part, dict) and part.get("sim_time_s") is not None:
                 text += f": {part['sim_time_s']:.1f} s"
