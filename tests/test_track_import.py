@@ -185,6 +185,7 @@ def test_a_dxf_polyline_is_read_in_its_units(tmp_path: Path) -> None:
         ("one.csv", "5,5\n5,5\n", r"one\.csv: a centre line needs at least two"),
         ("nopath.svg", '<svg xmlns="http://www.w3.org/2000/svg"><text>hi</text></svg>', "no path"),
         ("broken.svg", "<svg", r"broken\.svg: not an SVG"),
+        ("far.csv", "0,0\n0,1e297\n", r"far\.csv:2: point \(0, 1e297\) is more than 100 m"),
     ],
 )
 def test_bad_sources_are_clear_errors_naming_the_file(

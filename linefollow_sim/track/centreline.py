@@ -116,6 +116,11 @@ def _read_points(path: Path, unit_m: float) -> tuple[list[tuple[float, float]], 
             raise TrackSourceError(f"{path}:{number}: {bad[:40]!r} is not a number") from None
         if not (math.isfinite(x) and math.isfinite(y)):
             raise TrackSourceError(f"{path}:{number}: coordinates must be finite, got {body!r}")
+        if not (abs(x * unit_m) <= MAX_COORD_M and abs(y * unit_m) <= MAX_COORD_M):
+            raise TrackSourceError(
+                f"{path}:{number}: point ({fields[0]}, {fields[1]}) is more than "
+                f"{MAX_COORD_M:g} m from the origin (read at {unit_m * 1000:g} mm a unit)"
+            )
         out.append((x * unit_m, y * unit_m))
         if len(out) > MAX_POINTS:
             raise TrackSourceError(f"{path}: more than {MAX_POINTS} points")
