@@ -108,7 +108,17 @@ def test_a_source_newer_than_its_build_runs_instead(tmp_path: Path, monkeypatch)
 # Class attributes the controller reads through its instances only (self.SKIP_M, a
 # phase's name): in the build an instance default, unreadable through the class. Any
 # other must read the same.
-PHASES = ("Follow", "Crossing", "ToCentre", "Stop", "BackUp", "Turn", "EndZone", "Reverse")
+PHASES = (
+    "Follow",
+    "Crossing",
+    "ToCentre",
+    "Stop",
+    "BackUp",
+    "Turn",
+    "EndZone",
+    "Reverse",
+    "Calibrate",
+)
 INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M")} | {(f"{p}Phase", "name") for p in PHASES}
 
 

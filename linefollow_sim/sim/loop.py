@@ -37,6 +37,7 @@ from linefollow_sim.controller.vocab import (
 from linefollow_sim.robot.world import World
 from linefollow_sim.sim.firmware import open_link, wrap_link
 from linefollow_sim.sim.link.base import FirmwareFault, Link
+from linefollow_sim.sim.link.instep import LinkTick
 from linefollow_sim.sim.runlog import RunLog
 from linefollow_sim.sim.watchdog import CHECK_EVERY, StallWatch
 from linefollow_sim.spec import RunSpec
@@ -204,7 +205,10 @@ class _Run:
         zx0, zy0, zx1, zy1 = maze.end_zone_box_m()
         px, py, _ = world.pose()
         drive_sense, judge, dt = world.drive_sense, self.judge, sim.dt_s
-        step, off_line = link.step_frame, self.offline.tick
+        off_line, hypot = self.offline.tick, math.hypot
+        # The link's tick, a compiled object: its step called and its members read
+        # natively (an interpreted link's members are a dictionary look-up each).
+        ticker: LinkTick = link.ticker()
         n_steps = self.steps_per_tick
         # The log rows' motor currents computed here where the world allows (its
         # motor_currents_a's arithmetic, without its call): the terms, or None.
@@ -223,7 +227,7 @@ class _Run:
         x, y, heading, frame = world.sense_frame(self.steps * dt, button)
         for tick in range(max_ticks + 1):
             t = frame[0]
-            self.distance += math.hypot(x - px, y - py)
+            self.distance += hypot(x - px, y - py)
             px, py = x, y
             fr, fc = (oy1 - y) * per_m, (x - ox0) * per_m  # OffLineMeter.on_line
             if fr >= 0.0 and fc >= 0.0:
@@ -248,13 +252,14 @@ class _Run:
             if tick % CHECK_EVERY == 0 and self._stuck(link, t, x, y):
                 return
             logged = tick % ticks_per_log == 0
-            left, right = step(frame, logged)
+            left, right = ticker.step(frame, logged)
             button = False
-            running = not (link.done or link.waiting)
-            now_stage = link.stage if link.has_stage else self.stage_name
+            running = not (ticker.done or ticker.waiting)
+            has_stage = ticker.has_stage
+            now_stage = ticker.stage if has_stage else self.stage_name
             if placed:
                 placed = False
-                self.stage_name = now_stage if link.has_stage else FAST
+                self.stage_name = now_stage if has_stage else FAST
             if not self.entered and zx0 <= x <= zx1 and zy0 <= y <= zy1:
                 self.entered = True
                 self.goal_found = self.goal_found or not self.placed_once

@@ -12,10 +12,13 @@ simulator.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from linefollow_sim.controller.contract import Frame
 from linefollow_sim.controller.vocab import FIRMWARE_ERROR, RUNNING
+
+if TYPE_CHECKING:
+    from linefollow_sim.sim.link.instep import LinkTick
 
 NO_ESTIMATE = (math.nan, math.nan, math.nan)
 # Each stage change is a stage result and a log mark, and progress for the stall watch:
@@ -77,6 +80,14 @@ class Link:
         link hands it to the firmware as it is)."""
         t_s, ir, left, right, button = frame
         return self.step(t_s, ir, left, right, button, log)
+
+    def ticker(self) -> LinkTick:
+        """What the loop steps each tick: :meth:`step_frame`, with the members it reads
+        every tick (``done``, ``waiting``, ``has_stage``, ``stage``) as a compiled object's
+        (:mod:`.instep`)."""
+        from linefollow_sim.sim.link.instep import LinkTick
+
+        return LinkTick(self)
 
     def refresh(self) -> None:
         """Read ``phase`` and the pose estimate now (a stage ended off a log tick)."""

@@ -10,13 +10,14 @@ from typing import Any
 
 from linefollow_sim.controller.contract import Frame
 from linefollow_sim.sim.link.base import FirmwareFault, Link
-from linefollow_sim.sim.link.instep import InProcessStep
+from linefollow_sim.sim.link.instep import InProcessStep, LinkTick
 from linefollow_sim.sim.link.payload import WallError, report_value
 
 
 class InProcessLink(Link):
     """Calls ``firmware.step(Frame)`` directly and reads its members (checked): its
-    ``step_frame`` is :meth:`~linefollow_sim.sim.link.instep.InProcessStep.step`."""
+    ``step_frame`` and its :meth:`ticker` are
+    :class:`~linefollow_sim.sim.link.instep.InProcessStep`'s."""
 
     transport = "in-process"
 
@@ -33,6 +34,9 @@ class InProcessLink(Link):
         self, t_s: float, ir: tuple[int, ...], left: int, right: int, button: bool, log: bool
     ) -> tuple[float, float]:
         return self.step_frame(Frame(t_s, ir, left, right, button), log)
+
+    def ticker(self) -> LinkTick:
+        return self._tick
 
     def _read_log_members(self) -> None:
         self._tick.read_log_members()
