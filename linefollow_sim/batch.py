@@ -36,7 +36,7 @@ from typing import Any
 
 from linefollow_sim.errors import InputError, ParamsError
 from linefollow_sim.options import OVERRIDE_ROOTS, RunOptions
-from linefollow_sim.spec import DEFAULT_TICK_BUDGET_S, SimParams
+from linefollow_sim.spec import BUILTIN, DEFAULT_TICK_BUDGET_S, SimParams
 
 MAX_JOBS = 100_000  # a day of one-second runs on one core: more is a typo (--seeds 1e9)
 
@@ -365,6 +365,39 @@ def run_job(
     return row
 
 
+def run_jobs(
+    jobs: list[Job], keep_report: bool = False, keep_png: bool = False, keep_html: bool = False
+) -> list[dict[str, Any]]:
+    """:func:`run_job` for each of ``jobs`` in turn, in one worker (see :func:`_tasks`)."""
+    return [run_job(job, keep_report, keep_png, keep_html) for job in jobs]
+
+
+def _tasks(jobs: list[Job], workers: int) -> list[list[Job]]:
+    """The jobs as a pool's tasks: consecutive jobs on one maze go together (up to a
+    quarter of a worker's share, so the workers still finish close together), so one
+    worker builds that maze's floor and keeps it for all of them; one job at a time, each
+    maze's floor was built by every worker that happened to draw one of its jobs."""
+    size = max(1, math.ceil(len(jobs) / (4 * max(1, workers))))
+    tasks: list[list[Job]] = []
+    for job in jobs:
+        if tasks and tasks[-1][0].maze == job.maze and len(tasks[-1]) < size:
+            tasks[-1].append(job)
+        else:
+            tasks.append([job])
+    return tasks
+
+
+def _preload(jobs: list[Job]) -> None:
+    """The run's modules imported here, once: workers forked from this process start
+    with them (their pages shared), where fork is the start method. OpenCV blurs every
+    graph floor; networkx grades the built-in firmware's maps (0.4 G instructions, each
+    worker's own import otherwise)."""
+    for name in ("linefollow_sim.sim.loop", "linefollow_sim.evaluation.report", "cv2"):
+        importlib.import_module(name)
+    if any(job.options.firmware == BUILTIN for job in jobs):
+        importlib.import_module("networkx")
+
+
 def _write_row(out: Path, row: dict[str, Any]) -> dict[str, Any]:
     """Write a finished job's files; returns its row as DIR/runs/<job>.json reads back."""
     from linefollow_sim.evaluation.report import write_json
@@ -484,11 +517,8 @@ def _run_pool(
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
     from concurrent.futures.process import BrokenProcessPool
 
-    # The run's modules imported here once: workers forked from this process start with
-    # them (0.2 CPU-s each, and their pages shared), where fork is the start method.
-    for name in ("linefollow_sim.sim.loop", "linefollow_sim.evaluation.report"):
-        importlib.import_module(name)
-    pending = list(jobs)
+    _preload(jobs)
+    pending = _tasks(jobs, workers)
     suspects: list[Job] = []
     while pending or suspects:
         if suspects:
@@ -500,19 +530,20 @@ def _run_pool(
                     finished(_crash_row(job, "worker process died (a native crash in this run)"))
             continue
         with ProcessPoolExecutor(max_workers=workers) as pool:
-            flying: dict[Any, Job] = {}
+            flying: dict[Any, list[Job]] = {}
             try:
                 while pending or flying:
                     while pending and len(flying) < workers:
-                        job = pending.pop(0)
-                        flying[pool.submit(run_job, job, *keep)] = job
+                        task = pending.pop(0)
+                        flying[pool.submit(run_jobs, task, *keep)] = task
                     done, _ = wait(flying, return_when=FIRST_COMPLETED)
                     for fut in done:
-                        row = fut.result()  # BrokenProcessPool when a worker died
+                        rows = fut.result()  # BrokenProcessPool when a worker died
                         del flying[fut]
-                        finished(row)
+                        for row in rows:
+                            finished(row)
             except BrokenProcessPool:
-                suspects = list(flying.values())
+                suspects = [job for task in flying.values() for job in task]
 
 
 def _run_dask(

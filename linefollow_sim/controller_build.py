@@ -13,7 +13,6 @@ the edit runs, not the stale build; reinstall to compile it again).
 
 from __future__ import annotations
 
-import importlib.abc
 import importlib.machinery
 import importlib.util
 import os
@@ -77,8 +76,10 @@ def _stale(name: str) -> bool:
     return built is not None and _source(name).stat().st_mtime > built.stat().st_mtime
 
 
-class _SourceFirst(importlib.abc.MetaPathFinder):
-    """Loads a compiled module's ``.py`` instead of its build, where asked or stale."""
+class _SourceFirst:
+    """Loads a compiled module's ``.py`` instead of its build, where asked or stale (a
+    meta path finder: ``find_spec`` is all the import system asks of one; its abstract
+    base, importlib.abc, imports importlib.resources: 44 M instructions at every start)."""
 
     def find_spec(
         self, fullname: str, path: Sequence[str] | None, target: ModuleType | None = None

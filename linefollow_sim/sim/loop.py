@@ -269,7 +269,8 @@ class _Run:
                 if not logged:
                     link.refresh()
                 if wheels is not None:
-                    w_left, _, w_right, _ = wheels()
+                    speeds: tuple[float, float, float, float] = wheels()  # (typed: no iterator)
+                    w_left, w_right = speeds[0], speeds[2]
                     currents = (
                         stall_a * (left - w_left / nl_left),
                         stall_a * (right - w_right / nl_right),
