@@ -45,6 +45,29 @@ def _check(value: Any, where: str, depth: int) -> None:
         raise WallError(f"{where}: {type(value).__name__} is not JSON data")
 
 
+def _valid(value: Any, depth: int) -> bool:
+    """:func:`_check`'s rules without its names: True where it would pass. A report is a
+    few thousand values; naming each one as it is checked (a formatted string a value)
+    cost more than the checks, so the names are made only for a value that fails."""
+    if depth > MAX_DEPTH:
+        return False
+    if isinstance(value, dict):
+        for k, v in value.items():
+            if not isinstance(k, str) or not _valid(v, depth + 1):
+                return False
+        return True
+    if isinstance(value, list | tuple):
+        for v in value:  # noqa: SIM110 - a loop: all() over a generator costs more a value
+            if not _valid(v, depth + 1):
+                return False
+        return True
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return True
+    if isinstance(value, int | float):
+        return math.isfinite(value) and abs(value) <= MAX_ABS
+    return False
+
+
 def parse_json(text: bytes, what: str) -> Any:
     """JSON text from a firmware, parsed within bounds: its size, its nesting (scanned
     before parsing, strings skipped), its numbers (finite, integers of bounded length); a
@@ -74,7 +97,8 @@ def report_value(data: Any, what: str = "report()") -> dict[str, Any]:
         return {}
     if not isinstance(data, dict):
         raise WallError(f"{what} must return a dict (or None), got {type(data).__name__}")
-    _check(data, what, 0)
+    if not _valid(data, 0):
+        _check(data, what, 0)  # raises, naming the value
     try:
         size = len(json.dumps(data, allow_nan=False))
     except (TypeError, ValueError, RecursionError) as exc:
