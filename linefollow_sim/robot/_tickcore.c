@@ -25,6 +25,10 @@ typedef void (*step_fn)(void *, double);
 
 #define MAX_SENSORS 64
 #define MAX_POLES 4096
+/* An IR count is one of 0..adc_max: up to this many, the ints are made once at init and
+ * each reading takes a reference (PyLong_FromLong made, and the frame's end freed, one per
+ * count above 256 every tick). */
+#define MAX_COUNTS 65536
 
 typedef struct {
     double r, k_long, k_lat, f_max, f_max2, dt, c_duty, c_u, inv_grip, c_force, inv_skid;
@@ -52,6 +56,7 @@ typedef struct {
     Py_ssize_t rows, cols;
     double x0, y1, inv_res, floor_reflectance, forward, half_span, board_reach, dark;
     long adc_max;
+    PyObject *counts; /* the ints 0..adc_max, made once (a tuple), or NULL past MAX_COUNTS */
     int n_sensors, rc; /* rc: discharge-time sensors (ir_array.py), else an ADC's */
     /* per sensor: lateral, forward, and (a, b): analog b - a r, rc b + a / (r + dark + ambient) */
     double lat[MAX_SENSORS], fwd[MAX_SENSORS], a[MAX_SENSORS], b[MAX_SENSORS];
@@ -109,6 +114,7 @@ static void release_state(TickCore *self) {
     Py_CLEAR(self->refill);
     Py_CLEAR(self->keep);
     Py_CLEAR(self->frame_type);
+    Py_CLEAR(self->counts);
 }
 
 static int TickCore_init(TickCore *self, PyObject *args, PyObject *kw) {
@@ -154,6 +160,15 @@ static int TickCore_init(TickCore *self, PyObject *args, PyObject *kw) {
         }
     }
     self->adc_max = adc_max;
+    if (adc_max >= 0 && adc_max < MAX_COUNTS) {
+        self->counts = PyTuple_New(adc_max + 1);
+        if (self->counts == NULL) return -1;
+        for (long v = 0; v <= adc_max; v++) {
+            PyObject *o = PyLong_FromLong(v);
+            if (o == NULL) return -1;
+            PyTuple_SET_ITEM(self->counts, v, o);
+        }
+    }
     if (PyObject_GetBuffer(pix, &self->pixels, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) return -1;
     self->has_pixels = 1;
     if (self->pixels.itemsize != 4 || self->pixels.len != self->rows * self->cols * 4) {
@@ -455,7 +470,18 @@ static int sense_values(TickCore *self, double *x_out, double *y_out, double *h_
             v = clamp_count(self->b[i] - self->a[i] * refl[i] + noise[k] + 0.5, top);
             k++;
         }
-        PyTuple_SET_ITEM(ir, i, PyLong_FromLong(v));
+        PyObject *o;
+        if (self->counts != NULL) { /* 0 <= v <= adc_max: clamp_count's */
+            o = PyTuple_GET_ITEM(self->counts, v);
+            Py_INCREF(o);
+        } else {
+            o = PyLong_FromLong(v);
+            if (o == NULL) {
+                Py_DECREF(ir);
+                return -1;
+            }
+        }
+        PyTuple_SET_ITEM(ir, i, o);
     }
     double cl = encoder_count(self, 0, self->left.angle);
     double cr = encoder_count(self, 1, self->right.angle);
