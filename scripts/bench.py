@@ -1,7 +1,7 @@
 """Benchmarks: figures printed, never asserted in tests (machines here are shared and noisy).
 
-    python scripts/bench.py [--only startup,process,loop,instructions,glue,wall,big,batch,
-                             scaling,validate,curves,patches] [--quick] [--repeat N]
+    python scripts/bench.py [--only startup,process,loop,instructions,glue,breakdown,wall,
+                             big,batch,scaling,validate,curves,patches] [--quick] [--repeat N]
 
 - ``startup``: the interpreter alone, then each import a run makes (``python -X
   importtime``, cumulative, in a fresh interpreter), and a whole run's time to its first
@@ -21,6 +21,10 @@
   tick core (the same run's recorded commands replayed by a firmware that does nothing
   else, so the world moves the same); the firmware's step (the built-in firmware stepped
   over the same recorded frames, once against twice).
+- ``breakdown``: the tick's parts (valgrind's callgrind over the compiled loop, paper_fig2
+  with the compiled tick core, ticks 500-2500 as ``glue``: a 5 s run less a 1 s one), each
+  part's instructions per tick with what it calls; skipped without valgrind's
+  ``callgrind_annotate`` or the compiled loop.
 - ``big``: a generated 60x60 maze (``linefollow-sim generate --cols 60 --rows 60 --loops
   0.35 --seed 1``) run whole in a fresh process, its floor's raster budget raised to
   2500 MB (its 1 mm raster is 1.9 GB, over the 1024 MB default): wall and CPU time, the
@@ -413,6 +417,75 @@ def bench_glue() -> None:
             print(f"{what:<40} {(i2 - i1) / (t2 - t1):>10,.0f} instructions per tick", flush=True)
 
 
+# For `breakdown`: (label, the compiled function whose inclusive count it is). Indented
+# labels are parts of the line above them; the last line is what the loop does itself.
+_PARTS = (
+    ("whole tick (the loop's drive)", "CPyDef_loop____Run___drive"),
+    ("  the link's tick, with the firmware's step", "CPyDef_instep___InProcessStep___step"),
+    ("    the firmware's step (Mission.step)", "CPyDef_mission___Mission___step"),
+    ("      the follow phase", "CPyDef_following___FollowPhase___step"),
+    ("        the tape-end trace", "CPyDef_tape_end___TapeEndLocator___add"),
+    ("        the line axis", "CPyDef_motion___LineAxis___add"),
+    ("          the ring buffers' appends (both)", "CPyDef_window___RecentRows___append"),
+    ("      the calibrate phase", "CPyDef_calibrate___CalibratePhase___step"),
+    ("        the calibration's update", "CPyDef_calibration___SensorCalibration___update"),
+    ("      the line sensor", "CPyDef_line_sensor___LineSensor___sense"),
+    ("      odometry", "CPyDef_odometry___Odometry___update"),
+    ("      the slew limit", "CPyDef_motion___SlewLimiter___limit"),
+    ("  the tick core's C", "TickCore_tick"),
+    ("    Chipmunk's steps", "cpSpaceStep"),
+    ("  the log's rows", "CPyDef_runlog___RunLog___record"),
+)
+
+
+def _callgrind(maze: str, sim_s: str, tmp: Path) -> tuple[dict[str, int], int]:
+    """Inclusive instructions per function of the compiled loop's drive, and the ticks."""
+    out = tmp / f"callgrind.{sim_s}"
+    cmd = ["valgrind", "--tool=callgrind", "--toggle-collect=*Run___drive*"]
+    cmd += [f"--callgrind-out-file={out}", sys.executable, "-c", _LOOP_CHILD, maze, sim_s]
+    env = dict(os.environ, **VALGRIND_ENV)
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    ticks = [ln for ln in proc.stdout.splitlines() if ln.startswith("TICKS ")]
+    if proc.returncode != 0 or not ticks:
+        raise SystemExit(f"bench: callgrind failed:\n{proc.stderr[-2000:]}")
+    text = subprocess.run(
+        ["callgrind_annotate", "--inclusive=yes", "--threshold=100", str(out)],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    counts: dict[str, int] = {}
+    for line in text.splitlines():
+        head, _, rest = line.strip().partition(" ")
+        name = rest.split(" [")[0].rsplit(":", 1)[-1]
+        if head[:1].isdigit() and "(" in rest:
+            ir = int(head.replace(",", ""))
+            counts[name] = max(counts.get(name, 0), ir)  # the function's own file's entry
+    return counts, int(ticks[-1][6:])
+
+
+def bench_breakdown() -> None:
+    """The tick's parts, from callgrind: instructions per tick of each (see _PARTS)."""
+    print("== the tick's parts (callgrind, compiled tick core, paper_fig2.toml, 1 s to 5 s) ==")
+    if shutil.which("valgrind") is None or shutil.which("callgrind_annotate") is None:
+        print("valgrind's callgrind_annotate not found (apt-get install valgrind): skipped")
+        return
+    from linefollow_sim.controller_build import controller_build
+
+    if controller_build() != "compiled":
+        print("the loop is not compiled here (the parts are the compiled build's): skipped")
+        return
+    maze = str(ROOT / "mazes" / "paper_fig2.toml")
+    with tempfile.TemporaryDirectory() as tmp:
+        (c1, t1), (c5, t5) = (_callgrind(maze, s, Path(tmp)) for s in ("1", "5"))
+    per = {fn: (c5.get(fn, 0) - c1.get(fn, 0)) / (t5 - t1) for _, fn in _PARTS}
+    for label, fn in _PARTS:
+        print(f"{label:<48} {per[fn]:>8,.0f} instructions per tick")
+    top = [fn for label, fn in _PARTS if len(label) - len(label.lstrip()) == 2]
+    own = per[_PARTS[0][1]] - sum(per[fn] for fn in top)
+    print(f"{'  the loop itself (the rest)':<48} {own:>8,.0f} instructions per tick")
+
+
 def bench_wall(repeat: int) -> None:
     """The cost of the process wall per tick: one firmware in process and behind it."""
     from linefollow_sim.sim.loop import simulate
@@ -639,8 +712,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--only",
-        default="startup,process,loop,instructions,glue,wall,big,batch,scaling,validate,curves,"
-        "patches",
+        default="startup,process,loop,instructions,glue,breakdown,wall,big,batch,scaling,"
+        "validate,curves,patches",
     )
     ap.add_argument("--quick", action="store_true", help="one repeat, small mazes only")
     ap.add_argument("--repeat", type=int, default=3, help="runs per figure (the best is shown)")
@@ -658,6 +731,8 @@ def main() -> None:
         bench_instructions()
     if "glue" in parts:
         bench_glue()
+    if "breakdown" in parts:
+        bench_breakdown()
     if "wall" in parts:
         bench_wall(repeat)
     if "big" in parts:
