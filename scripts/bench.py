@@ -248,7 +248,16 @@ def bench_startup(repeat: int) -> None:
     for name in STARTUP_MODULES:  # each counted where it is first imported
         print(f"{'import ' + name:<40} {best.get(name, 0.0):>8.1f}")
     if shutil.which("valgrind") is not None:
-        for code in ("pass", "import linefollow_sim.cli"):
+        # The last two: what a mapping run imports after the command line, at its floor's
+        # blur (OpenCV) and its report's map grading (networkx).
+        for code in (
+            "pass",
+            "import numpy",
+            "import numpy, pymunk",
+            "import linefollow_sim.cli",
+            "import linefollow_sim.cli, cv2",
+            "import linefollow_sim.cli, cv2, networkx",
+        ):
             argv = ["valgrind", "--tool=cachegrind", "--cache-sim=no"]
             argv += ["--cachegrind-out-file=/dev/null", sys.executable, "-c", code]
             proc = subprocess.run(
@@ -256,7 +265,7 @@ def bench_startup(repeat: int) -> None:
             )
             refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
             count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
-            print(f"{'python -c ' + repr(code):<40} {count / 1e9:>8.3f} G instructions (valgrind)")
+            print(f"{'python -c ' + repr(code):<52} {count / 1e9:>6.3f} G instructions (valgrind)")
     for maze in ("paper_fig2.toml", "corners.toml"):
         runs = []
         for _ in range(repeat):
