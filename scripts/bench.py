@@ -1,7 +1,8 @@
 """Benchmarks: figures printed, never asserted in tests (machines here are shared and noisy).
 
     python scripts/bench.py [--only startup,process,loop,instructions,glue,breakdown,wall,
-                             big,batch,scaling,validate,curves,patches] [--quick] [--repeat N]
+                             big,batch,batchcount,scaling,validate,curves,patches]
+                            [--quick] [--repeat N]
 
 - ``startup``: the interpreter alone, then each import a run makes (``python -X
   importtime``, cumulative, in a fresh interpreter), and a whole run's time to its first
@@ -31,6 +32,9 @@
   status, peak RSS.
 - ``batch``: ``batch`` throughput over the bundled mazes (robot-seconds per wall second,
   and per CPU second of the workers and the parent) with 1 and 2 workers.
+- ``batchcount``: the same batch with 2 workers under valgrind (cachegrind, the workers
+  traced): instructions of the parent and its workers together, and per robot-second
+  (load-independent, where the wall-clock rates above move with the machine's load).
 - ``scaling``: mapping runs on generated mazes of about 10, 30, 100 and 300 junctions, each
   in a fresh process: wall time, steps per second, peak memory (max RSS), raster size.
 - ``validate``: loading and validating a generated 60x60 maze file.
@@ -582,6 +586,49 @@ def bench_batch(seeds: int) -> None:
     print(f"2 workers / 1 worker: {rates[2] / rates[1]:.2f}x")
 
 
+# For `batchcount`: the batch of `batch` (3 seeds) with argv[1] workers, in this process.
+_BATCH_CHILD = r"""
+import sys, tempfile
+from pathlib import Path
+from linefollow_sim import batch
+from linefollow_sim.track import load_maze
+mazes = [p for p in sorted(Path(sys.argv[2]).glob("*.toml")) if load_maze(p).graph_known]
+jobs = batch.make_jobs(mazes, 3, [])
+with tempfile.TemporaryDirectory() as tmp:
+    rows = batch.run_batch(jobs, Path(tmp), workers=int(sys.argv[1]), progress=False)
+print("ROBOT_S", sum(float(r.get("sim_time_s") or 0) for r in rows))
+"""
+
+
+def bench_batchcount() -> None:
+    """The batch's instructions, parent and workers (valgrind follows the forks)."""
+    print("== batch over the bundled maze files x 3 seeds, 2 workers, under valgrind ==")
+    if shutil.which("valgrind") is None:
+        print("valgrind not found (apt-get install valgrind): skipped")
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=no", "--trace-children=yes"]
+        cmd += [f"--cachegrind-out-file={tmp}/cg.%p", sys.executable, "-c", _BATCH_CHILD]
+        env = dict(os.environ, **VALGRIND_ENV)
+        proc = subprocess.run(
+            [*cmd, "2", str(ROOT / "mazes")], capture_output=True, text=True, env=env
+        )
+        robot = [ln for ln in proc.stdout.splitlines() if ln.startswith("ROBOT_S ")]
+        files = list(Path(tmp).glob("cg.*"))
+        total = 0
+        for f in files:
+            for line in f.read_text().splitlines():
+                if line.startswith("summary:"):
+                    total += int(line.split()[1])
+    if not robot or not total:
+        raise SystemExit(f"bench: valgrind failed:\n{proc.stderr[-2000:]}")
+    robot_s = float(robot[-1].split()[1])
+    print(
+        f"{len(files)} processes: {total / 1e9:.2f} G instructions for {robot_s:.0f} robot-s, "
+        f"{total / robot_s / 1e6:.1f} M instructions per robot-second"
+    )
+
+
 def _cpu_s() -> float:
     """CPU seconds of this process and its waited-for children so far."""
     me, kids = (
@@ -748,6 +795,8 @@ def main() -> None:
         bench_big()
     if "batch" in parts:
         bench_batch(1 if args.quick else 3)
+    if "batchcount" in parts:
+        bench_batchcount()
     if "scaling" in parts:
         bench_scaling(args.quick)
     if "validate" in parts:
