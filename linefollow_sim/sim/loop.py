@@ -213,7 +213,10 @@ class _Run:
         # The log rows' motor currents computed here where the world allows (its
         # motor_currents_a's arithmetic, without its call): the terms, or None.
         terms = world.current_terms()
-        stall_a, nl_left, nl_right, wheels = terms if terms is not None else (0.0, 1.0, 1.0, None)
+        stall_a, nl_left, nl_right = 0.0, 1.0, 1.0  # (floats: the row's arithmetic in doubles)
+        wheels: Any = None
+        if terms is not None:
+            stall_a, nl_left, nl_right, wheels = terms
         # The off-line meter's grid, read here: an on-line tick (nearly all of them) is not
         # handed to the meter, but the last one is, before the next off-line tick.
         near, n_rows, n_cols, ox0, oy1, per_m = self.offline.grid()
