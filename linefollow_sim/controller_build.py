@@ -13,7 +13,6 @@ the edit runs, not the stale build; reinstall to compile it again).
 
 from __future__ import annotations
 
-import importlib.abc
 import importlib.machinery
 import importlib.util
 import os
@@ -49,8 +48,10 @@ COMPILED_MODULES = (
     "linefollow_sim.controller.mission.crossing",
     "linefollow_sim.controller.mission.turning",
     "linefollow_sim.controller.mission.end_zone",
+    "linefollow_sim.controller.mission.calibrate",
     "linefollow_sim.sim.loop",
     "linefollow_sim.sim.link.instep",
+    "linefollow_sim.sim.runlog",
 )
 PURE_ENV = "LFS_PURE_CONTROLLER"
 _ROOT = Path(__file__).resolve().parent.parent
@@ -75,8 +76,10 @@ def _stale(name: str) -> bool:
     return built is not None and _source(name).stat().st_mtime > built.stat().st_mtime
 
 
-class _SourceFirst(importlib.abc.MetaPathFinder):
-    """Loads a compiled module's ``.py`` instead of its build, where asked or stale."""
+class _SourceFirst:
+    """Loads a compiled module's ``.py`` instead of its build, where asked or stale (a
+    meta path finder: ``find_spec`` is all the import system asks of one; its abstract
+    base, importlib.abc, imports importlib.resources: 44 M instructions at every start)."""
 
     def find_spec(
         self, fullname: str, path: Sequence[str] | None, target: ModuleType | None = None
