@@ -181,6 +181,11 @@ class MappingNavigator(Navigator):
         self.ready_for_fast_run = False  # drove back to the start: the mission starts the run
         self._model = TimeModel()
         self._now: frozenset = frozenset()  # the ways seen at the point deciding now
+        # A maze with ways at other angles (the mission's ``angled_ways``): the map's
+        # heading is checked against the encoders' on every straight segment.
+        self.angled = False
+        self._tokens: dict = {}  # angled: each way of the point deciding now -> as read now
+        self._arrived: tuple = (2, 0.0)  # (direction, quarters) before the last turn's
 
     # -- arrays ------------------------------------------------------------------------
     @property
@@ -239,7 +244,14 @@ class MappingNavigator(Navigator):
                 continue
             d = length(x - coord[0], y - coord[1])
             agrees = outs is not None and self.ways[n] == outs
-            if not agrees and outs is not None and type(self.direction) is not int:
+            pairing = None
+            if outs is not None and self.angled:
+                # Misread once, a way may read right now: matched by their order round.
+                from linefollow_sim.controller.way_angles import match_ways
+
+                pairing = match_ways(self.ways[n], outs)
+                agrees = pairing is not None
+            elif not agrees and outs is not None and type(self.direction) is not int:
                 from linefollow_sim.controller.way_angles import same_ways
 
                 agrees = same_ways(self.ways[n], outs)
@@ -247,7 +259,9 @@ class MappingNavigator(Navigator):
                 if not agrees:
                     continue  # a different kind of point cannot be this one
                 side = arrival_side
-                if type(side) is not int:
+                if pairing is not None:
+                    side = pairing[arrival_side]
+                elif type(side) is not int:
                     from linefollow_sim.controller.way_angles import canonical
 
                     side = canonical(self.ways[n], side)
@@ -375,11 +389,23 @@ class MappingNavigator(Navigator):
         px, py = self.coordinate[prev]
         curve = self._curve(at)
         leave = self.direction  # the direction the segment left prev in
-        if curve is None:
+        fixed = None
+        if curve is None and self.angled:
+            # Left along another angle than the reading's (checked before the S-bend's
+            # test: a straight misread by 20 degrees ends far to the side of it).
+            from linefollow_sim.controller.way_angles import driven_way, turn_between
+
+            fixed = driven_way(self, prev, leave, at)
+            if fixed is not None:
+                self._quarters += turn_between(leave, fixed) / QUARTER
+                self.direction = leave = fixed
+                dx, dy = unit(fixed)
+        if curve is None and fixed is None:
             curve = self._side_step(at)
         if curve is None:
             coord = (px + at.segment_m * dx, py + at.segment_m * dy)
-            self._learn_frame(at, leave)
+            if fixed is None:
+                self._learn_frame(at, leave)
         elif curve[0] == 0:  # an S-bend: a sideways step, no net turn
             vx, vy = curve[1]
             coord = (px + vx, py + vy)
@@ -417,7 +443,11 @@ class MappingNavigator(Navigator):
             self.driven.append(set())
         if at.goal:
             self.goal = n
-        if type(self.direction) is not int or len(self.ways[n] & _QUARTER_VALUES) < len(
+        if self.angled:
+            from linefollow_sim.controller.way_angles import settle_arrival
+
+            self._tokens = settle_arrival(self, n, prev, known, ways, outs)
+        elif type(self.direction) is not int or len(self.ways[n] & _QUARTER_VALUES) < len(
             self.ways[n]
         ):
             # Arrived along the way the point's own reading gave (ways at other angles
@@ -492,6 +522,7 @@ class MappingNavigator(Navigator):
         self.coordinate = [(x, y) for x, y in coords]
 
     def _leave(self, n: int, direction: float) -> str:
+        self._arrived = (self.direction, self._quarters)  # (turn_missed chooses again)
         way = relative_turn(self.direction, direction)
         if type(direction) is int and type(self.direction) is int:
             self._quarters += QUARTERS[(direction - self.direction) % 4]
@@ -501,8 +532,33 @@ class MappingNavigator(Navigator):
             self._quarters += turn_between(self.direction, direction) / QUARTER
             # The way as the robot reads it now (a degree or two off the map's).
             way = nearest_way(way, self._now) or way
+        if self.angled:
+            from linefollow_sim.controller.way_angles import leave_token
+
+            way = leave_token(self, n, direction)
         self.direction = direction
         return way
+
+    def turn_missed(self) -> str:
+        """The mission's turn found no line near the way it was sent along (an angled
+        way's window): a way not driven yet was misread, or is not there. It is dropped,
+        and the choice made again at the same point, from the heading the robot arrived
+        with: the way to turn to instead ("" where there is none to give: the turn goes
+        on to the next line, and the segment driven shows the way taken)."""
+        n = self.point[-1]
+        w = self.direction
+        if w not in self.ways[n] or w in self.driven[n] or self._plan is not None:
+            return ""
+        self.ways[n].discard(w)
+        self.type[n] -= 1
+        self.direction, self._quarters = self._arrived
+        self._route = []
+        way = self._decide(n)
+        if way == STOP_HERE or self.failure:
+            self.failure = ""
+            self.finished = False
+            return ""
+        return "+0" if way == STRAIGHT else way
 
     def choose(self, ways: frozenset, at: Arrival) -> str:
         if isinstance(at.time_model, TimeModel):
@@ -510,6 +566,14 @@ class MappingNavigator(Navigator):
         self._now = ways
         if self._plan is not None:
             return self._follow_plan(ways, at)
+        if self.angled:
+            from linefollow_sim.controller.way_angles import corner_overhang, read_again
+
+            if not ways and corner_overhang(self, at):
+                return BACK
+            again = read_again(self, ways, at)
+            if again:
+                return again
         n = self._arrive(ways, at)
         if n < 0:
             return STOP_HERE  # over the point budget (failure set)
@@ -518,6 +582,10 @@ class MappingNavigator(Navigator):
             self._route.pop(0)
             return self._leave(n, self.leaving[(n, self._route[0])])
         self._route = []  # arrived (or somewhere unexpected): decide afresh
+        return self._decide(n)
+
+    def _decide(self, n: int) -> str:
+        """At point ``n``, no trip under way: the next open way, near or far."""
         open_ways = sorted(self.ways[n] - self.driven[n])
         if open_ways:
             return self._leave(n, open_ways[0])

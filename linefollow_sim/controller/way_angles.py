@@ -300,3 +300,244 @@ def same_ways(a: set, b: set, tolerance_rad: float = WAY_TOLERANCE_RAD) -> bool:
     if len(a) != len(b):
         return False
     return all(any(same_direction(w, v, tolerance_rad) for v in b) for w in a)
+
+
+# The map's heading on a maze with angled ways, from the encoders. A junction's reading
+# gives its ways' angles, but a way at 60-80 degrees that darkens a whole half of the
+# array at once reads as a right angle, and a 45-degree way beside another can read as
+# straight on: a way left along at a misread angle turns the whole map after it. The
+# segment driven shows the angle it really left at: its chord's direction in the odometry
+# frame, less the frame's fitted drift (MappingNavigator._frame_at), is the map direction
+# it ran along. Where that and the reading's disagree by more than HEADING_CHECK_RAD, the
+# encoders win. The frame's prediction over one straight segment errs 0.7 degrees in the
+# median and 2.2 at the 95th percentile on the generated right-angle mazes (10 mazes x 3
+# followers, default robot; scripts/heading_check.py prints it), the misreads are 15
+# degrees and more: the check sits between, at four times that percentile and more.
+HEADING_CHECK_RAD = math.radians(10.0)
+MEASURE_MIN_M = 0.1  # shorter, the chord's direction is the side offsets at its ends
+
+
+def measured_direction(nav, at) -> float | None:  # noqa: ANN001 - MappingNavigator, Arrival
+    """The Direction a straight segment ran along by the encoders (None: too short)."""
+    if at.segment_m < MEASURE_MIN_M:
+        return None
+    frame = nav._frame_at(at.travelled_m - 0.5 * at.segment_m, nav._quarters * QUARTER)
+    return direction_value(math.atan2(at.seg_dy_m, at.seg_dx_m) - frame)
+
+
+def driven_way(nav, prev: int, leave: float, at) -> float | None:  # noqa: ANN001
+    """The way of point ``prev`` the straight segment just driven left along, where the
+    encoders' direction (:func:`measured_direction`) disagrees with ``leave`` (the map's,
+    from the reading) by more than ``HEADING_CHECK_RAD``; None where they agree.
+
+    Another of the point's ways within the check is the one taken (the turn found another
+    line); else the way meant was misread: its value becomes the one measured (a way not
+    driven before; one driven before was measured then, so the robot left along a way the
+    reading missed: it is added)."""
+    meas = measured_direction(nav, at)
+    if meas is None or same_direction(leave, meas, HEADING_CHECK_RAD):
+        return None
+    # Not a sideways step (an S-bend ends heading along the way it left along, a straight
+    # along its chord): the heading it arrived with is nearer the chord's.
+    end = nav._frame_at(at.travelled_m, nav._quarters * QUARTER)
+    end = direction_value(at.seg_end_heading_rad - end)
+    if abs(turn_between(end, meas)) >= abs(turn_between(end, leave)):
+        return None
+    best = None
+    best_d = HEADING_CHECK_RAD
+    for w in nav.ways[prev]:
+        d = abs(turn_between(w, meas))
+        if d <= best_d:
+            best, best_d = w, d
+    if best is not None:
+        return best
+    ways = nav.ways[prev]
+    if leave in ways and leave not in nav.driven[prev]:
+        ways.discard(leave)
+    else:
+        nav.type[prev] += 1
+    ways.add(meas)
+    return meas
+
+
+# A point met again is read again, and a way misread once (a 45-degree way as straight
+# on) may be read right now, or the other way round: the ways are matched one for one in
+# their order round the point (the cyclic shift that fits them best), each within this.
+# Over the largest misread seen (45 degrees), under a right angle plus the least angle
+# between two ways (33 degrees): a point whose ways are a quarter turn round is another.
+RANK_TOLERANCE_RAD = math.radians(50.0)
+
+
+def match_ways(stored: set, seen: set, tolerance_rad: float = RANK_TOLERANCE_RAD) -> dict | None:
+    """{seen value: stored value}: the two sets of Directions paired in their order round
+    the point (the cyclic shift with the least total angle between pairs), when they have
+    as many ways and every pair lies within ``tolerance_rad``; else None."""
+    if len(stored) != len(seen):
+        return None
+    a = sorted(stored)
+    b = sorted(seen)
+    n = len(a)
+    best = None
+    best_cost = 0.0
+    for shift in range(n):
+        cost = 0.0
+        for i in range(n):
+            d = abs(turn_between(a[(i + shift) % n], b[i]))
+            if d > tolerance_rad:
+                cost = -1.0
+                break
+            cost += d
+        if cost >= 0.0 and (best is None or cost < best_cost):
+            best, best_cost = shift, cost
+    if best is None:
+        return None
+    out = {}
+    for i in range(n):
+        out[b[i]] = a[(i + best) % n]
+    return out
+
+
+# Read again with a way more or fewer (a branch missed once, or a corner's line read as a
+# way on): the ways paired nearest first within this (the least angle between two ways
+# a point may have, 33 degrees, less a reading's error).
+COVER_TOLERANCE_RAD = math.radians(25.0)
+UNION = False
+
+
+def cover_ways(stored: set, seen: set, tolerance_rad: float = COVER_TOLERANCE_RAD) -> tuple:
+    """({seen value: stored value}, [seen values paired with none]): each seen way with
+    the nearest stored one not taken, nearest pairs first, within ``tolerance_rad``."""
+    pairs = []
+    for v in seen:
+        for w in stored:
+            d = abs(turn_between(w, v))
+            if d <= tolerance_rad:
+                pairs.append((d, v, w))
+    pairs.sort()
+    out: dict = {}
+    taken = []
+    for _, v, w in pairs:
+        if v not in out and w not in taken:
+            out[v] = w
+            taken.append(w)
+    return out, [v for v in seen if v not in out]
+
+
+def way_token(turn_rad: float, ways: frozenset) -> str:
+    """The way to ask the mission for, for a turn of ``turn_rad`` (left positive) the map
+    measured: the right-angle way the robot reads within 5 degrees of it, else the
+    turn's angle token (the turn looks for the line near that angle)."""
+    for name, angle in (("straight", 0.0), ("left", QUARTER), ("right", -QUARTER)):
+        if name in ways and abs(turn_rad - angle) <= math.radians(5.0):
+            return name
+    return angle_way(turn_rad)
+
+
+def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) -> dict:  # noqa: ANN001, E501
+    """On a maze with angled ways, arrived at point ``n`` (``known``: along an edge driven
+    before) reading ``ways`` (their Directions ``outs``, the way back included): anchor
+    the map's heading on the way arrived along as the map holds it, correct that way where
+    the reading that made it was off, and return {the point's way: the way as read now}.
+
+    Along a known edge the way arrived along is that edge's (measured when first driven).
+    Else the ways are paired in order round the point (:func:`match_ways`): the one the
+    robot arrived along is kept (the heading anchored on it) within ``HEADING_CHECK_RAD``
+    of the encoders' direction, else, not driven before, it takes the encoders' value (it
+    was misread from the other side). A new point keeps its reading."""
+    direction = nav.direction
+    back = opposite_value(direction)
+    read: dict = {}
+    for w in ways:
+        read[absolute_value(direction, w)] = w
+    if nav.ways[n] is outs:  # a new point: its ways are this reading
+        return read
+    pairing = match_ways(nav.ways[n], outs)
+    arrived = nav.leaving.get((n, prev)) if known is not None else None
+    if arrived is None and pairing is not None:
+        arrived = pairing[back]
+        if not same_direction(arrived, back, HEADING_CHECK_RAD) and arrived not in nav.driven[n]:
+            nav.ways[n].discard(arrived)
+            nav.ways[n].add(back)
+            pairing[back] = back
+            arrived = back
+    if arrived is None:
+        arrived = canonical(nav.ways[n], back)
+    nav.direction = opposite_value(arrived)
+    tokens: dict = {}
+    if pairing is None:
+        # A way more or fewer than the map holds: pair what pairs; a way seen now that
+        # pairs with none was missed before (it is added: the map's point is the union
+        # of its readings).
+        pairing, extra = cover_ways(nav.ways[n], outs)
+        for v in extra:
+            if UNION and v != back:
+                nav.ways[n].add(v)
+                nav.type[n] += 1
+                pairing[v] = v
+    for v in read:
+        if v in pairing:
+            tokens[pairing[v]] = read[v]
+    return tokens
+
+
+def opposite_value(direction: float) -> float:
+    """The Direction opposite ``direction`` (the axes' integers kept)."""
+    return (direction + 1) % 4 + 1
+
+
+# Turning further than this from the way arrived along is turning back (the other ways lie
+# at least the least angle between two ways, 33 degrees, off it).
+BACK_RAD = math.radians(160.0)
+
+
+def leave_token(nav, n: int, direction: float) -> str:  # noqa: ANN001 - MappingNavigator
+    """The way to ask the mission for, leaving point ``n`` along the map's ``direction``
+    (the robot heading along ``nav.direction``): a way driven before by its measured
+    angle (:func:`way_token`), else as the robot reads it now (the pairing of
+    :func:`settle_arrival`), else by the map's angle."""
+    turn = turn_between(nav.direction, direction)
+    if abs(turn) > BACK_RAD:
+        return "back"
+    token = nav._tokens.get(direction)
+    if token is None or direction in nav.driven[n]:
+        return way_token(turn, nav._now)
+    return token
+
+
+def corner_overhang(nav, at) -> bool:  # noqa: ANN001 - MappingNavigator, Arrival
+    """Whether the dead end the robot just met, straight on past the point it left, is no
+    point but the tape's overhang at a sharp corner: closer to that point than half the
+    least edge a maze may have (``point_separation_m``), along a way not driven before.
+
+    A corner turning by more than 120 degrees reads as a way on besides its own (the
+    tapes' overlap runs on past the corner under the middle sensors for 2 cm, as a line
+    would). The way is dropped, the robot turns round, and the map has it leave the point
+    back along the way it came by (it drives past the corner, which it does not see again
+    so soon after its turn). The Point array repeats the point (no edge)."""
+    prev = nav.point[-1]
+    leave = nav.direction
+    if at.goal or at.segment_m >= 0.5 * nav.p.point_separation_m:
+        return False
+    if leave not in nav.ways[prev] or leave in nav.driven[prev]:
+        return False
+    nav.ways[prev].discard(leave)
+    nav.type[prev] -= 1
+    nav.point.append(prev)
+    nav.direction = canonical(nav.ways[prev], opposite_value(leave))
+    nav._quarters += 2.0
+    return True
+
+
+def read_again(nav, ways: frozenset, at) -> str:  # noqa: ANN001 - MappingNavigator, Arrival
+    """The way on ("" if this is not so) when the junction just met is the point the robot
+    turned at, read again: closer to it than half the least edge a maze may have
+    (``point_separation_m``), ways seen, not the end zone. After a turn onto a way at an
+    angle the array can meet the junction's other tapes again; the robot goes on along the
+    way it turned to (straight on, or the way read nearest to it), and the Point array
+    repeats the point (no edge)."""
+    if not ways or at.goal or at.segment_m >= 0.5 * nav.p.point_separation_m:
+        return ""
+    if len(nav.point) < 2 or nav.point[-1] == nav.point[-2]:
+        return ""  # (once: a second reading this close is a point of its own)
+    nav.point.append(nav.point[-1])
+    return nearest_way("straight", ways) or "+0"

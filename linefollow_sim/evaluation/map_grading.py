@@ -33,6 +33,10 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
     seen: dict[int, set[str | None]] = {0: {maze.start}}
     for k, pid in enumerate(points[1:]):
         truth = events[k]["point"] if k < len(events) else None
+        if truth is None and pid == points[k]:
+            # The point just left, named again (the firmware's reading of it once more
+            # past a sharp corner or after a turn): no map point, no edge.
+            continue
         seen.setdefault(pid, set()).add(truth)
     matches: dict[int, str | None] = {}
     problems: list[str] = []

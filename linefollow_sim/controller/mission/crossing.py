@@ -94,8 +94,11 @@ class CrossingPhase(Phase):
             if not (left or right or mask & m.outer_sensors):
                 self.end_s = m.edge_s
         elif s < self.end_s + m.probe_m:
-            if mask and s >= self.end_s + m.probe_from_m:
-                self.ways.add(STRAIGHT)  # tape ahead, once the crossing tape is behind
+            # Tape ahead, once the crossing tape is behind; with angled ways, only at the
+            # window's end (a corner turning back 120 degrees leaves its tapes' overlap
+            # under the middle sensors for 1-2 cm past the crossing: mapping.md).
+            if mask and s >= self.end_s + m.probe_from_m and not m.p.angled_ways:
+                self.ways.add(STRAIGHT)
         else:
             if mask:
                 self.ways.add(STRAIGHT)

@@ -41,7 +41,9 @@ def navigator_for(params: MissionParams) -> Navigator:
     """The built-in navigator that ``params.algorithm`` names."""
     algorithm = params.algorithm
     if algorithm == "mapping":
-        return MappingNavigator(params.mapping)
+        nav = MappingNavigator(params.mapping)
+        nav.angled = params.angled_ways
+        return nav
     if algorithm == "preference":  # Section II's solver: loaded only for its own runs
         from linefollow_sim.controller.preference import PreferenceNavigator
 
