@@ -414,6 +414,10 @@ class MappingNavigator(Navigator):
             coord = (px + vx, py + vy)
             self.direction = (leave - 1 + quarters) % 4 + 1  # arriving along the curve's end
             self._quarters += quarters
+        if self.angled:
+            from linefollow_sim.controller.way_angles import on_axis
+
+            self.direction = on_axis(self.direction)
         outs = {absolute(self.direction, w) for w in ways} | {opposite(self.direction)}
         # Along an edge already driven the point is that edge's other end (topology check).
         known = self.neighbour.get((prev, leave)) if self.p.topology else None
@@ -661,6 +665,12 @@ class MappingNavigator(Navigator):
         # Arrived along the edge from the plan's last point (a curve ends turned).
         self.direction = opposite(self.leaving[(n, plan[i - 1])])
         way = relative_turn(self.direction, self.leaving[(n, target)])
+        if self.angled:
+            # Every way of the plan was driven: its measured angle (as a way as read now
+            # within 5 degrees of one, else an angle token: the turn looks for its line).
+            from linefollow_sim.controller.way_angles import turn_between, way_token
+
+            way = way_token(turn_between(self.direction, self.leaving[(n, target)]), ways)
         if way not in ways and (way[:1] in ("+", "-") or len(ways) > len(ways & _AXES)):
             from linefollow_sim.controller.way_angles import nearest_way
 

@@ -337,6 +337,7 @@ def driven_way(nav, prev: int, leave: float, at) -> float | None:  # noqa: ANN00
     meas = measured_direction(nav, at)
     if meas is None or same_direction(leave, meas, HEADING_CHECK_RAD):
         return None
+    meas = on_axis(meas)
     # Not a sideways step (an S-bend ends heading along the way it left along, a straight
     # along its chord): the heading it arrived with is nearer the chord's.
     end = nav._frame_at(at.travelled_m, nav._quarters * QUARTER)
@@ -541,3 +542,18 @@ def read_again(nav, ways: frozenset, at) -> str:  # noqa: ANN001 - MappingNaviga
         return ""  # (once: a second reading this close is a point of its own)
     nav.point.append(nav.point[-1])
     return nearest_way("straight", ways) or "+0"
+
+
+# A map direction this close to one of the start's axes is that axis, as a way read this
+# close to a right angle is one (mission/angled.py's AXIS_TOLERANCE_RAD): the heading,
+# carried on from reading to reading across angled points, is set back on the axes
+# wherever the maze's lines run along them.
+AXIS_RAD = math.radians(5.0)
+
+
+def on_axis(direction: float) -> float:
+    """``direction``, or the axis (1, 2, 3, 4) within ``AXIS_RAD`` of it."""
+    r = math.floor(direction + 0.5)
+    if abs(direction - r) * QUARTER <= AXIS_RAD:
+        return int(r - 1) % 4 + 1
+    return direction

@@ -160,11 +160,12 @@ class TurnPhase(Phase):
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         turned = (m.odo.rotation_rad - self.start_rad) * self.direction
         if turned > self.max_rad:
-            if self.to_angle and self.max_rad < m.p.max_turn_rad:
+            if self.to_angle or m.p.angled_ways and self.max_rad < m.p.max_back_rad:
                 # No line near the way's angle: the reading that gave it was off (or the
                 # way is not there). The navigator hears of it and may choose another
                 # way (turned to from here); else the turn goes on to the next line, as
-                # far as any turn goes, and the segment driven shows the way taken.
+                # far as turning round goes (the line it came by, at worst), and the
+                # segment driven shows the way taken.
                 missed = getattr(m.navigator, "turn_missed", None)
                 way = missed() if missed is not None else ""
                 if way:
@@ -173,7 +174,7 @@ class TurnPhase(Phase):
                     return STOP  # (the next tick turns towards the new window)
                 self.to_angle = False
                 self.min_rad = turned
-                self.max_rad = m.p.max_turn_rad
+                self.max_rad = m.p.max_back_rad
             else:
                 return m.fail(f"turn found no line within {math.degrees(self.max_rad):.0f} deg")
         duty = m.p.turn_duty
