@@ -186,6 +186,7 @@ class MappingNavigator(Navigator):
         self.angled = False
         self._tokens: dict = {}  # angled: each way of the point deciding now -> as read now
         self._arrived: tuple = (2, 0.0)  # (direction, quarters) before the last turn's
+        self._carry: Arrival | None = None  # a stretch driven since the point, to add
 
     # -- arrays ------------------------------------------------------------------------
     @property
@@ -245,18 +246,25 @@ class MappingNavigator(Navigator):
             d = length(x - coord[0], y - coord[1])
             agrees = outs is not None and self.ways[n] == outs
             pairing = None
+            partial = False
             if outs is not None and self.angled:
                 # Misread once, a way may read right now: matched by their order round.
                 from linefollow_sim.controller.way_angles import match_ways
 
                 pairing = match_ways(self.ways[n], outs)
                 agrees = pairing is not None
+                if pairing is None:
+                    # A way more or fewer (a branch missed once): the paper's reach only.
+                    from linefollow_sim.controller.way_angles import one_way_off
+
+                    pairing = one_way_off(self.ways[n], outs, arrival_side)
+                    partial = pairing is not None
             elif not agrees and outs is not None and type(self.direction) is not int:
                 from linefollow_sim.controller.way_angles import same_ways
 
                 agrees = same_ways(self.ways[n], outs)
             if outs is not None and p.topology:
-                if not agrees:
+                if not agrees and not partial:
                     continue  # a different kind of point cannot be this one
                 side = arrival_side
                 if pairing is not None:
@@ -571,13 +579,14 @@ class MappingNavigator(Navigator):
         if self._plan is not None:
             return self._follow_plan(ways, at)
         if self.angled:
-            from linefollow_sim.controller.way_angles import corner_overhang, read_again
+            from linefollow_sim.controller.way_angles import carried, corner_overhang, read_again
 
             if not ways and corner_overhang(self, at):
                 return BACK
             again = read_again(self, ways, at)
             if again:
                 return again
+            at = carried(self, at)
         n = self._arrive(ways, at)
         if n < 0:
             return STOP_HERE  # over the point budget (failure set)

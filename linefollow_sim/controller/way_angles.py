@@ -424,6 +424,18 @@ def cover_ways(stored: set, seen: set, tolerance_rad: float = COVER_TOLERANCE_RA
     return out, [v for v in seen if v not in out]
 
 
+def one_way_off(stored: set, seen: set, back: float) -> dict | None:
+    """{seen value: stored value} where the two sets differ by one way exactly and the
+    rest pair (:func:`cover_ways`), the way arrived along (``back``) among them; else
+    None."""
+    if abs(len(stored) - len(seen)) != 1:
+        return None
+    pairing, extra = cover_ways(stored, seen)
+    if back not in pairing or len(pairing) != min(len(stored), len(seen)):
+        return None
+    return pairing
+
+
 def way_token(turn_rad: float, ways: frozenset) -> str:
     """The way to ask the mission for, for a turn of ``turn_rad`` (left positive) the map
     measured: the right-angle way the robot reads within 5 degrees of it, else the
@@ -526,6 +538,7 @@ def corner_overhang(nav, at) -> bool:  # noqa: ANN001 - MappingNavigator, Arriva
     nav.point.append(prev)
     nav.direction = canonical(nav.ways[prev], opposite_value(leave))
     nav._quarters += 2.0
+    nav._carry = at  # the next segment starts out here, not on the point
     return True
 
 
@@ -541,7 +554,36 @@ def read_again(nav, ways: frozenset, at) -> str:  # noqa: ANN001 - MappingNaviga
     if len(nav.point) < 2 or nav.point[-1] == nav.point[-2]:
         return ""  # (once: a second reading this close is a point of its own)
     nav.point.append(nav.point[-1])
+    nav._carry = at  # the next segment starts here, not on the point
     return nearest_way("straight", ways) or "+0"
+
+
+def carried(nav, at):  # noqa: ANN001, ANN201 - MappingNavigator, Arrival
+    """``at`` with the segment measured from the point left, where the last reading
+    (:func:`corner_overhang`, :func:`read_again`) named that point again: the short stretch
+    driven before it added (its displacement; its length signed by whether it ran along
+    the segment or back against it)."""
+    c = nav._carry
+    nav._carry = None
+    if c is None:
+        return at
+    from linefollow_sim.controller.navigation import arrival
+
+    dot = c.seg_dx_m * at.seg_dx_m + c.seg_dy_m * at.seg_dy_m
+    seg = at.segment_m + (c.segment_m if dot >= 0.0 else -c.segment_m)
+    return arrival(
+        at.x_m,
+        at.y_m,
+        at.heading_rad,
+        at.travelled_m,
+        max(0.0, seg),
+        at.goal,
+        at.time_model,
+        at.seg_dx_m + c.seg_dx_m,
+        at.seg_dy_m + c.seg_dy_m,
+        at.seg_start_heading_rad,
+        at.seg_end_heading_rad,
+    )
 
 
 # A map direction this close to one of the start's axes is that axis, as a way read this
