@@ -38,11 +38,8 @@ from linefollow_sim.controller.planning import (
 from linefollow_sim.controller.vocab import (
     BACK,
     GOAL_NOT_FOUND,
-    LEFT,
     LOST,
-    RIGHT,
     STOP_HERE,
-    STRAIGHT,
 )
 
 
@@ -126,10 +123,6 @@ class MappingParams(Params):
     max_points: int
 
 
-_AXES = frozenset((LEFT, STRAIGHT, RIGHT))
-_QUARTER_VALUES = frozenset(
-    (1, 2, 3, 4)
-)  # the axes' Directions  # the right-angle ways (the rest: angle tokens)
 FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted over
 MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
@@ -183,10 +176,7 @@ class MappingNavigator(Navigator):
         self._now: frozenset = frozenset()  # the ways seen at the point deciding now
         # A maze with ways at other angles (the mission's ``angled_ways``): the map's
         # heading is checked against the encoders' on every straight segment.
-        self.angled = False
-        self._tokens: dict = {}  # angled: each way of the point deciding now -> as read now
-        self._arrived: tuple = (2, 0.0)  # (direction, quarters) before the last turn's
-        self._carry: Arrival | None = None  # a stretch driven since the point, to add
+        self.angled = False  # (its state in way_angles' functions: _tokens, _arrived, _carry)
 
     # -- arrays ------------------------------------------------------------------------
     @property
@@ -244,38 +234,21 @@ class MappingNavigator(Navigator):
             if n == prev and outs is not None:
                 continue
             d = length(x - coord[0], y - coord[1])
-            agrees = outs is not None and self.ways[n] == outs
-            pairing = None
-            partial = False
+            # 2: the ways agree; 1: all but one (angled mazes only); 0: they do not.
+            agrees = 2 if outs is not None and self.ways[n] == outs else 0
+            side = arrival_side
             if outs is not None and self.angled:
-                # Misread once, a way may read right now: matched by their order round.
-                from linefollow_sim.controller.way_angles import match_ways
+                # Ways at other angles, misread once, may read right now: matched in
+                # their order round the point (way_angles.agreement).
+                from linefollow_sim.controller.way_angles import agreement
 
-                pairing = match_ways(self.ways[n], outs)
-                agrees = pairing is not None
-                if pairing is None:
-                    # A way more or fewer (a branch missed once): the paper's reach only.
-                    from linefollow_sim.controller.way_angles import one_way_off
-
-                    pairing = one_way_off(self.ways[n], outs, arrival_side)
-                    partial = pairing is not None
-            elif not agrees and outs is not None and type(self.direction) is not int:
-                from linefollow_sim.controller.way_angles import same_ways
-
-                agrees = same_ways(self.ways[n], outs)
+                agrees, side = agreement(self.ways[n], outs, arrival_side)
             if outs is not None and p.topology:
-                if not agrees and not partial:
+                if not agrees:
                     continue  # a different kind of point cannot be this one
-                side = arrival_side
-                if pairing is not None:
-                    side = pairing[arrival_side]
-                elif type(side) is not int:
-                    from linefollow_sim.controller.way_angles import canonical
-
-                    side = canonical(self.ways[n], side)
                 if self.neighbour.get((n, side), prev) != prev:
                     continue  # that side of it leads somewhere else already
-            reach = wide if agrees else tol
+            reach = wide if agrees == 2 else tol
             if d < reach and d < best_d:
                 best, best_d = n, d
         return best
@@ -401,12 +374,11 @@ class MappingNavigator(Navigator):
         if curve is None and self.angled:
             # Left along another angle than the reading's (checked before the S-bend's
             # test: a straight misread by 20 degrees ends far to the side of it).
-            from linefollow_sim.controller.way_angles import driven_way, turn_between
+            from linefollow_sim.controller.way_angles import heading_check
 
-            fixed = driven_way(self, prev, leave, at)
+            fixed = heading_check(self, prev, leave, at)
             if fixed is not None:
-                self._quarters += turn_between(leave, fixed) / QUARTER
-                self.direction = leave = fixed
+                leave = fixed
                 dx, dy = unit(fixed)
         if curve is None and fixed is None:
             curve = self._side_step(at)
@@ -425,7 +397,7 @@ class MappingNavigator(Navigator):
         if self.angled:
             from linefollow_sim.controller.way_angles import on_axis
 
-            self.direction = on_axis(self.direction)
+            self.direction = on_axis(self.direction)  # (way_angles.AXIS_RAD)
         outs = {absolute(self.direction, w) for w in ways} | {opposite(self.direction)}
         # Along an edge already driven the point is that edge's other end (topology check).
         known = self.neighbour.get((prev, leave)) if self.p.topology else None
@@ -456,18 +428,10 @@ class MappingNavigator(Navigator):
         if at.goal:
             self.goal = n
         if self.angled:
+            # Arrived along the way the map holds (way_angles.settle_arrival).
             from linefollow_sim.controller.way_angles import settle_arrival
 
             self._tokens = settle_arrival(self, n, prev, known, ways, outs)
-        elif type(self.direction) is not int or len(self.ways[n] & _QUARTER_VALUES) < len(
-            self.ways[n]
-        ):
-            # Arrived along the way the point's own reading gave (ways at other angles
-            # are read a degree or two differently each time, or as a right angle:
-            # matched within a tolerance).
-            from linefollow_sim.controller.way_angles import canonical
-
-            self.direction = opposite(canonical(self.ways[n], opposite(self.direction)))
         self.point.append(n)
         self.driven[prev].add(leave)
         self.driven[n].add(opposite(self.direction))
@@ -534,43 +498,14 @@ class MappingNavigator(Navigator):
         self.coordinate = [(x, y) for x, y in coords]
 
     def _leave(self, n: int, direction: float) -> str:
-        self._arrived = (self.direction, self._quarters)  # (turn_missed chooses again)
-        way = relative_turn(self.direction, direction)
-        if type(direction) is int and type(self.direction) is int:
-            self._quarters += QUARTERS[(direction - self.direction) % 4]
-        else:
-            from linefollow_sim.controller.way_angles import nearest_way, turn_between
-
-            self._quarters += turn_between(self.direction, direction) / QUARTER
-            # The way as the robot reads it now (a degree or two off the map's).
-            way = nearest_way(way, self._now) or way
-        if self.angled:
+        if self.angled:  # ways at any angle, as the robot reads them now
             from linefollow_sim.controller.way_angles import leave_token
 
-            way = leave_token(self, n, direction)
+            return leave_token(self, n, direction)
+        way = relative_turn(self.direction, direction)
+        self._quarters += QUARTERS[(direction - self.direction) % 4]
         self.direction = direction
         return way
-
-    def turn_missed(self) -> str:
-        """The mission's turn found no line near the way it was sent along (an angled
-        way's window): a way not driven yet was misread, or is not there. It is dropped,
-        and the choice made again at the same point, from the heading the robot arrived
-        with: the way to turn to instead ("" where there is none to give: the turn goes
-        on to the next line, and the segment driven shows the way taken)."""
-        n = self.point[-1]
-        w = self.direction
-        if w not in self.ways[n] or w in self.driven[n] or self._plan is not None:
-            return ""
-        self.ways[n].discard(w)
-        self.type[n] -= 1
-        self.direction, self._quarters = self._arrived
-        self._route = []
-        way = self._decide(n)
-        if way == STOP_HERE or self.failure:
-            self.failure = ""
-            self.finished = False
-            return ""
-        return "+0" if way == STRAIGHT else way
 
     def choose(self, ways: frozenset, at: Arrival) -> str:
         if isinstance(at.time_model, TimeModel):
@@ -579,14 +514,11 @@ class MappingNavigator(Navigator):
         if self._plan is not None:
             return self._follow_plan(ways, at)
         if self.angled:
-            from linefollow_sim.controller.way_angles import carried, corner_overhang, read_again
+            from linefollow_sim.controller.way_angles import named_again
 
-            if not ways and corner_overhang(self, at):
-                return BACK
-            again = read_again(self, ways, at)
+            again, at = named_again(self, ways, at)
             if again:
                 return again
-            at = carried(self, at)
         n = self._arrive(ways, at)
         if n < 0:
             return STOP_HERE  # over the point budget (failure set)
@@ -675,15 +607,9 @@ class MappingNavigator(Navigator):
         self.direction = opposite(self.leaving[(n, plan[i - 1])])
         way = relative_turn(self.direction, self.leaving[(n, target)])
         if self.angled:
-            # Every way of the plan was driven: its measured angle (as a way as read now
-            # within 5 degrees of one, else an angle token: the turn looks for its line).
-            from linefollow_sim.controller.way_angles import turn_between, way_token
+            from linefollow_sim.controller.way_angles import plan_token
 
-            way = way_token(turn_between(self.direction, self.leaving[(n, target)]), ways)
-        if way not in ways and (way[:1] in ("+", "-") or len(ways) > len(ways & _AXES)):
-            from linefollow_sim.controller.way_angles import nearest_way
-
-            way = nearest_way(way, ways) or way
+            way = plan_token(self, self.leaving[(n, target)], ways)
         if way not in ways and not (way[:1] in ("+", "-") and ways):
             self.failure = LOST
             self.failure_reason = (

@@ -26,6 +26,8 @@ crossing's centre. Plain Python and math (MicroPython); not yet read by the miss
 
 import math
 
+from linefollow_sim.controller.vocab import BACK, STOP_HERE, STRAIGHT
+
 
 class WayReading:
     """The dark stretches of each sensor over one crossing, and the ways they show."""
@@ -509,9 +511,12 @@ def leave_token(nav, n: int, direction: float) -> str:  # noqa: ANN001 - Mapping
     angle (:func:`way_token`), else as the robot reads it now (the pairing of
     :func:`settle_arrival`), else by the map's angle."""
     turn = turn_between(nav.direction, direction)
-    if abs(turn) > BACK_RAD:
-        return "back"
-    token = nav._tokens.get(direction)
+    nav._arrived = (nav.direction, nav._quarters)  # (choose_again turns from here)
+    nav._quarters += turn / QUARTER
+    nav.direction = direction
+    if abs(turn) > BACK_RAD or not nav._now:
+        return "back"  # (no way seen: a dead end, whatever the map's angles say)
+    token = getattr(nav, "_tokens", {}).get(direction)
     if token is None or direction in nav.driven[n]:
         return way_token(turn, nav._now)
     return token
@@ -563,7 +568,7 @@ def carried(nav, at):  # noqa: ANN001, ANN201 - MappingNavigator, Arrival
     (:func:`corner_overhang`, :func:`read_again`) named that point again: the short stretch
     driven before it added (its displacement; its length signed by whether it ran along
     the segment or back against it)."""
-    c = nav._carry
+    c = getattr(nav, "_carry", None)
     nav._carry = None
     if c is None:
         return at
@@ -599,3 +604,68 @@ def on_axis(direction: float) -> float:
     if abs(direction - r) * QUARTER <= AXIS_RAD:
         return int(r - 1) % 4 + 1
     return direction
+
+
+def agreement(stored: set, seen: set, back: float) -> tuple:
+    """(2 they agree, 1 partly, 0 not; the stored way arrived along) for a point's ways
+    ``stored`` and those read now ``seen`` (``back`` among them, the way arrived along):
+    paired in order round (:func:`match_ways`: 2), or, with one way more or fewer, all
+    the others (:func:`one_way_off`: 1, the paper's reach only)."""
+    pairing = match_ways(stored, seen)
+    if pairing is not None:
+        return 2, pairing[back]
+    pairing = one_way_off(stored, seen, back)
+    if pairing is not None:
+        return 1, pairing[back]
+    return 0, back
+
+
+def heading_check(nav, prev: int, leave: float, at) -> float | None:  # noqa: ANN001
+    """:func:`driven_way`, and where it differs from ``leave`` the map's heading set to
+    it (the quarter turns the frame's fit counts included)."""
+    fixed = driven_way(nav, prev, leave, at)
+    if fixed is not None:
+        nav._quarters += turn_between(leave, fixed) / QUARTER
+        nav.direction = fixed
+    return fixed
+
+
+def named_again(nav, ways: frozenset, at) -> tuple:  # noqa: ANN001 - MappingNavigator
+    """(the way to take, "" to map the point as any; the Arrival to map it with): a sharp
+    corner's overhang (:func:`corner_overhang`: back), the junction read again after a
+    turn (:func:`read_again`), else ``at`` with any stretch since the point named again
+    carried (:func:`carried`)."""
+    if not ways and corner_overhang(nav, at):
+        return BACK, at
+    again = read_again(nav, ways, at)
+    if again:
+        return again, at
+    return "", carried(nav, at)
+
+
+def plan_token(nav, direction: float, ways: frozenset) -> str:  # noqa: ANN001
+    """The fast run's way along the map's ``direction``: every way of the plan was driven,
+    so by its measured angle (:func:`way_token`: the turn looks for its line)."""
+    return way_token(turn_between(nav.direction, direction), ways)
+
+
+def choose_again(nav) -> str:  # noqa: ANN001 - MappingNavigator
+    """The mission's turn found no line near the way it was sent along (an angled way's
+    window, or a right angle's): a way not driven yet was misread, or is not there. It
+    is dropped, and the choice made again at the same point, from the heading the robot
+    arrived with: the way to turn to instead ("" where there is none to give: the turn
+    goes on to the next line, and the segment driven shows the way taken)."""
+    n = nav.point[-1]
+    w = nav.direction
+    if w not in nav.ways[n] or w in nav.driven[n] or nav._plan is not None:
+        return ""
+    nav.ways[n].discard(w)
+    nav.type[n] -= 1
+    nav.direction, nav._quarters = nav._arrived
+    nav._route = []
+    way = nav._decide(n)
+    if way == STOP_HERE or nav.failure:
+        nav.failure = ""
+        nav.finished = False
+        return ""
+    return "+0" if way == STRAIGHT else way

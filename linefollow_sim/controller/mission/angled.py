@@ -221,3 +221,25 @@ def _begin(
     follow.weak_s = None
     m.go(follow.angled.name)
     return follow.angled.step(m, t, s, mask, offset)
+
+
+def missed_turn(turn, m, turned: float) -> bool:  # noqa: ANN001 - TurnPhase, Mission
+    """A turn on a maze with angled ways passed its window with no line: the reading that
+    gave the way was off (or the way is not there). The navigator hears of it
+    (the built-in mapping's :func:`~linefollow_sim.controller.way_angles.choose_again`)
+    and may choose another way, turned to from here (True: the turn begins again, from
+    the line's direction it began from, to that way); else the turn goes on to the next
+    line, as far as turning round goes (the line it came by, at worst), and the segment
+    driven shows the way taken (False)."""
+    way = ""
+    if getattr(m.navigator, "angled", False):
+        from linefollow_sim.controller.way_angles import choose_again
+
+        way = choose_again(m.navigator)
+    if way:
+        m.turn_kind = way
+        turn.begin(m, way)  # (the line's held direction stays: start_rad is as it was)
+        return True
+    turn.min_rad = turned
+    turn.max_rad = m.p.max_back_rad
+    return False

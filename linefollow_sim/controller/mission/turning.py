@@ -130,18 +130,11 @@ class TurnPhase(Phase):
         self.blind = False  # turn round by the encoders alone
         self.aim_rad: float | None = None  # where the new line was last seen to lie
         self.was_blind = False  # the last turn was blind
-        self.to_angle = False  # turning to an angle token's window (way_angles.turn_window)
 
     def begin(self, m: "Mission", way: str) -> None:
+        self.direction = 1 if way in (LEFT, BACK) else -1
         self.start_rad = m.axis.held_rad
         m.axis.clear()
-        self.window(m, way)
-        self.was_blind = self.blind
-
-    def window(self, m: "Mission", way: str) -> None:
-        """Where the turn to ``way`` takes a line: direction, least and most turn (from
-        the line's direction before the turn, ``start_rad``)."""
-        self.direction = 1 if way in (LEFT, BACK) else -1
         back = way == BACK
         self.min_rad = m.p.min_back_rad if back else m.min_turn_rad
         self.max_rad = m.p.max_back_rad if back else m.p.max_turn_rad
@@ -154,29 +147,18 @@ class TurnPhase(Phase):
             side = m.point_side_m
             offset = m.g.sensor_offset_m
             self.direction, self.min_rad, self.max_rad = turn_window(way, ahead, side, offset)
-        self.to_angle = way[:1] in ("+", "-")
         self.aim_rad = None
+        self.was_blind = self.blind
 
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         turned = (m.odo.rotation_rad - self.start_rad) * self.direction
         if turned > self.max_rad:
-            if self.to_angle or m.p.angled_ways and self.max_rad < m.p.max_back_rad:
-                # No line near the way's angle: the reading that gave it was off (or the
-                # way is not there). The navigator hears of it and may choose another
-                # way (turned to from here); else the turn goes on to the next line, as
-                # far as turning round goes (the line it came by, at worst), and the
-                # segment driven shows the way taken.
-                missed = getattr(m.navigator, "turn_missed", None)
-                way = missed() if missed is not None else ""
-                if way:
-                    m.turn_kind = way
-                    self.window(m, way)
-                    return STOP  # (the next tick turns towards the new window)
-                self.to_angle = False
-                self.min_rad = turned
-                self.max_rad = m.p.max_back_rad
-            else:
+            if not (m.p.angled_ways and self.max_rad < m.p.max_back_rad):
                 return m.fail(f"turn found no line within {math.degrees(self.max_rad):.0f} deg")
+            from linefollow_sim.controller.mission.angled import missed_turn
+
+            if missed_turn(self, m, turned):
+                return STOP  # (the next tick turns towards the new window)
         duty = m.p.turn_duty
         if self.blind:
             # By the encoders alone: slow down over the last degrees, or the brake carries

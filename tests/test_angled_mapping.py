@@ -1,0 +1,173 @@
+"""The map on mazes with angled ways: the heading from the encoders where a junction was
+misread, ways paired in order round a point met again, a sharp corner's overhang and a
+junction read again after a turn named as the point they belong to, a turn that misses
+its way choosing again, and a generated angled maze mapped in simulation."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from linefollow_sim.controller.mapping import MappingNavigator
+from linefollow_sim.controller.navigation import arrival
+from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
+from linefollow_sim.controller.way_angles import (
+    choose_again,
+    direction_value,
+    match_ways,
+    on_axis,
+    turn_between,
+)
+from linefollow_sim.evaluation.map_grading import grade_map
+from linefollow_sim.evaluation.report import build_report
+from linefollow_sim.options import RunOptions, build_spec
+from linefollow_sim.sim.loop import simulate
+from linefollow_sim.track import load_maze
+from linefollow_sim.track.generate import generate_mapping, write_maze_toml
+
+
+def _straight(s0: float, length: float, heading_rad: float, x0: float = 0.0, y0: float = 0.0):
+    """An Arrival after a straight segment of ``length`` m driven along ``heading_rad``
+    (odometry frame, 0 east), starting ``s0`` m into the run at (x0, y0)."""
+    dx, dy = length * math.cos(heading_rad), length * math.sin(heading_rad)
+    return arrival(
+        x0 + dx, y0 + dy, heading_rad, s0 + length, length, False, None, dx, dy,
+        heading_rad, heading_rad,
+    )  # fmt: skip
+
+
+def _nav(angled: bool) -> MappingNavigator:
+    nav = MappingNavigator()
+    nav.angled = angled
+    return nav
+
+
+def _corner_then_70_degrees(angled: bool) -> MappingNavigator:
+    """North 0.5 m to a corner read as a right angle to the left, which the robot turns
+    onto and finds running 70 degrees left of north: 0.4 m to a dead end."""
+    nav = _nav(angled)
+    assert nav.choose(frozenset({LEFT}), _straight(0.0, 0.5, math.pi / 2)) == LEFT
+    heading = math.pi / 2 + math.radians(70.0)
+    nav.choose(frozenset(), _straight(0.5, 0.4, heading, 0.0, 0.5))
+    return nav
+
+
+def test_a_way_misread_as_a_right_angle_is_placed_by_the_encoders_angle() -> None:
+    """The map's direction for the edge is the one driven (70 degrees, not the reading's
+    90) and the far point lies along it; the paper's rule (angled off) puts it due west."""
+    nav = _corner_then_70_degrees(angled=True)
+    d = nav.leaving[(1, 2)]
+    assert abs(math.degrees(turn_between(d, direction_value(math.radians(160.0))))) < 1.0
+    x, y = nav.coordinate[2]
+    assert math.hypot(x - 0.4 * math.cos(math.radians(160.0)), y - 0.5 - 0.4 * math.sin(
+        math.radians(160.0)
+    )) < 0.005  # fmt: skip
+    plain = _corner_then_70_degrees(angled=False)
+    assert plain.leaving[(1, 2)] == 3  # west: the reading's right angle
+    assert abs(plain.coordinate[2][1] - 0.5) < 1e-9
+
+
+def test_a_straight_the_encoders_agree_with_keeps_the_reading_s_direction() -> None:
+    """Within the heading check (here 3 degrees off) the reading's direction stands."""
+    nav = _nav(True)
+    nav.choose(frozenset({LEFT}), _straight(0.0, 0.5, math.pi / 2))
+    nav.choose(frozenset(), _straight(0.5, 0.4, math.pi + math.radians(3.0), 0.0, 0.5))
+    assert nav.leaving[(1, 2)] == 3
+
+
+def test_ways_pair_in_their_order_round_a_point_even_misread_by_45_degrees() -> None:
+    # A T read once with a 45-degree way as straight on (2 for 2.5), now right.
+    pairing = match_ways({1, 2, 4}, {1, 2.5, 4})
+    assert pairing == {1: 1, 2.5: 2, 4: 4}
+    assert match_ways({1, 2, 4}, {1, 4}) is None  # a way fewer: not paired by order
+    assert match_ways({1, 2, 4}, {1.7, 2.7, 4.7}) is None  # a quarter turn round: another
+
+
+def test_directions_near_an_axis_are_the_axis() -> None:
+    assert on_axis(2.04) == 2 and type(on_axis(2.04)) is int  # 3.6 degrees off
+    assert on_axis(4.97) == 1  # cyclic: just short of east again
+    assert on_axis(0.98 + 4.0 - 4.0) == 1
+    assert on_axis(2.1) == 2.1  # 9 degrees off: an angled line
+
+
+def test_a_sharp_corner_s_overhang_is_no_point() -> None:
+    """Read as a corner with a way on (the tapes' overlap under the middle sensors), the
+    way on ends 2 cm past it: the robot turns round, the way is dropped, the point is
+    named again (no new point), and the next segment is measured from the point."""
+    nav = _nav(True)
+    ways = frozenset({LEFT, STRAIGHT})
+    assert nav.choose(ways, _straight(0.0, 0.5, math.pi / 2)) == STRAIGHT  # north, 2 < 3
+    assert nav.type[1] == 2
+    choice = nav.choose(frozenset(), _straight(0.5, 0.02, math.pi / 2, 0.0, 0.5))
+    assert choice == BACK
+    assert nav.total_points == 2 and nav.point[-2:] == [1, 1]
+    assert nav.type[1] == 1 and 2 not in nav.ways[1]
+    # Back past the corner (not seen again so soon after the turn) to the start: the
+    # edge already driven, whose length is the segment less the overhang.
+    nav.choose(frozenset(), _straight(0.52, 0.52, -math.pi / 2, 0.0, 0.52))
+    assert nav.point[-1] == 0
+    assert abs(nav.edges[(0, 1)][-1] - 0.5) < 1e-9
+
+
+def test_a_junction_read_again_right_after_a_turn_is_the_same_point() -> None:
+    nav = _nav(True)
+    assert nav.choose(frozenset({LEFT, RIGHT}), _straight(0.0, 0.5, math.pi / 2)) == RIGHT
+    # 2 cm after the turn the array meets the junction's tapes again.
+    again = nav.choose(frozenset({LEFT, STRAIGHT}), _straight(0.5, 0.02, 0.0, 0.0, 0.5))
+    assert again == STRAIGHT
+    assert nav.total_points == 2 and nav.point[-2:] == [1, 1]
+    nav.choose(frozenset(), _straight(0.52, 0.38, 0.0, 0.02, 0.5))
+    x, y = nav.coordinate[2]
+    assert abs(x - 0.4) < 1e-6 and abs(y - 0.5) < 1e-6  # the 2 cm carried
+
+
+def test_a_turn_that_misses_its_way_chooses_another() -> None:
+    """The way chosen first (lowest direction) is not where the reading put it: it is
+    dropped, and the navigator answers with the other way, from the heading it arrived
+    with."""
+    nav = _nav(True)
+    first = nav.choose(frozenset({"+45", RIGHT}), _straight(0.0, 0.5, math.pi / 2))
+    assert first == RIGHT  # east, 1: the lowest absolute direction
+    again = choose_again(nav)
+    assert again == "+45"
+    assert nav.type[1] == 1 and 1 not in nav.ways[1]
+    assert nav.direction == pytest.approx(2.5)
+
+
+def test_grading_skips_a_point_named_again_where_no_maze_point_is(tmp_path) -> None:
+    path = tmp_path / "line.toml"
+    path.write_text(
+        'version = 1\nname = "line"\nstart = "S"\ngoal = "B"\n'
+        'edges = [["S", "A"], ["A", "B"]]\n[points]\nS = [0, 0]\nA = [0, 40]\nB = [40, 40]\n'
+    )
+    maze = load_maze(path)
+    mapping = {
+        "point": [0, 1, 1, 2],
+        "coordinate": [[0.0, 0.0], [0.0, 0.4], [0.4, 0.4]],
+        "adjacency": {"0": [1], "1": [0, 2], "2": [1]},
+        "goal": 2,
+    }
+    events = [
+        {"stage": "explore", "point": name} for name in ("A", None, "B")
+    ]  # fmt: skip
+    got = grade_map(maze, mapping, {"events": events})
+    assert got["map_correct"], got["problems"]
+    assert got["matches"]["1"] == "A"
+    # Named again somewhere else (a different map point): still a problem.
+    mapping["point"] = [0, 1, 2, 1]
+    events = [{"stage": "explore", "point": name} for name in ("A", "B", None)]
+    assert any("?" in p for p in grade_map(maze, mapping, {"events": events})["problems"])
+
+
+def test_a_generated_angled_maze_is_mapped_on_the_default_robot(tmp_path) -> None:
+    """Generated 5x5 maze seed 3 (curves 0, angles 0.5: a Y, 45-degree branches, angled
+    straights), bang-bang follower, seed 0: one of the runs that map correctly
+    (`python scripts/curves_mapping.py --curves 0 --angles 0.5`)."""
+    path = tmp_path / "g03.toml"
+    write_maze_toml(path, generate_mapping(5, 5, 0.25, 3, curves=0.0, angles=0.5))
+    spec = build_spec(RunOptions(path, seed=0, overrides=(("controller.follower", "bangbang"),)))
+    assert spec.firmware.mission_params().angled_ways
+    report = build_report(simulate(spec))
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"], report["truth"]["problems"]
