@@ -503,7 +503,7 @@ class MappingNavigator(Navigator):
 
             return leave_token(self, n, direction)
         way = relative_turn(self.direction, direction)
-        self._quarters += QUARTERS[(direction - self.direction) % 4]
+        self._quarters += QUARTERS[int(direction - self.direction) % 4]
         self.direction = direction
         return way
 

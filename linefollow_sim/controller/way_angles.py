@@ -311,10 +311,10 @@ def same_ways(a: set, b: set, tolerance_rad: float = WAY_TOLERANCE_RAD) -> bool:
 # segment driven shows the angle it really left at: its chord's direction in the odometry
 # frame, less the frame's fitted drift (MappingNavigator._frame_at), is the map direction
 # it ran along. Where that and the reading's disagree by more than HEADING_CHECK_RAD, the
-# encoders win. The frame's prediction over one straight segment errs 0.7 degrees in the
-# median and 2.2 at the 95th percentile on the generated right-angle mazes (10 mazes x 3
-# followers, default robot; scripts/heading_check.py prints it), the misreads are 15
-# degrees and more: the check sits between, at four times that percentile and more.
+# encoders win. The frame's prediction over one straight segment errs 0.6 degrees in the
+# median, 2.0 at the 95th percentile and 5.1 at most on the generated right-angle mazes
+# (10 mazes x 3 followers, default robot: `python scripts/heading_check.py`); the misreads
+# are 15 degrees and more: the check sits between, twice the largest error.
 HEADING_CHECK_RAD = math.radians(10.0)
 MEASURE_MIN_M = 0.1  # shorter, the chord's direction is the side offsets at its ends
 
