@@ -137,7 +137,12 @@ CURVE_WEIGHT = 0.25  # loop closure: a curve's dead-reckoned displacement agains
 
 
 class MappingNavigator(Navigator):
-    """Explores and maps, then plans and replays the best path (``start_fast_run``)."""
+    """Explores and maps, then plans and replays the best path (``start_fast_run``).
+
+    ``angled`` (the mission's ``angled_ways``): a maze whose ways meet at other angles; the
+    map's heading is then checked against the encoders' on each straight segment and a
+    point's ways are paired in their order round it (way_angles' functions, docs/mapping.md
+    "The firmware at angled junctions")."""
 
     name = "mapping"
     handles_loops = True  # no exploration budget: mapping ends when every way is explored

@@ -20,8 +20,11 @@ whatever the tape's width or the way's angle (the tape is a band of constant wid
    the reading, as the right-angle crossing reads it.
 
 With all ways at right angles this gives 90 degrees to each side and the right-angle
-crossing's centre. Plain Python and math (MicroPython); not yet read by the mission
-(docs/mapping.md says what is left).
+crossing's centre. Plain Python and math (MicroPython). The mission's phase ``angled``
+reads junctions with it; the second half of the module is the map's on such a maze (the
+heading checked against the encoders', ways paired in order round a point, a point named
+again), which ``MappingNavigator`` calls where its ``angled`` is set: imported only there,
+it leaves the right-angle firmware's bytecode as it was (docs/mapping.md).
 """
 
 import math
