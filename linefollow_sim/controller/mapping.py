@@ -38,11 +38,8 @@ from linefollow_sim.controller.planning import (
 from linefollow_sim.controller.vocab import (
     BACK,
     GOAL_NOT_FOUND,
-    LEFT,
     LOST,
-    RIGHT,
     STOP_HERE,
-    STRAIGHT,
 )
 
 
@@ -126,10 +123,6 @@ class MappingParams(Params):
     max_points: int
 
 
-_AXES = frozenset((LEFT, STRAIGHT, RIGHT))
-_QUARTER_VALUES = frozenset(
-    (1, 2, 3, 4)
-)  # the axes' Directions  # the right-angle ways (the rest: angle tokens)
 FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted over
 MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
@@ -144,7 +137,12 @@ CURVE_WEIGHT = 0.25  # loop closure: a curve's dead-reckoned displacement agains
 
 
 class MappingNavigator(Navigator):
-    """Explores and maps, then plans and replays the best path (``start_fast_run``)."""
+    """Explores and maps, then plans and replays the best path (``start_fast_run``).
+
+    ``angled`` (the mission's ``angled_ways``): a maze whose ways meet at other angles; the
+    map's heading is then checked against the encoders' on each straight segment and a
+    point's ways are paired in their order round it (way_angles' functions, docs/mapping.md
+    "The firmware at angled junctions")."""
 
     name = "mapping"
     handles_loops = True  # no exploration budget: mapping ends when every way is explored
@@ -181,6 +179,9 @@ class MappingNavigator(Navigator):
         self.ready_for_fast_run = False  # drove back to the start: the mission starts the run
         self._model = TimeModel()
         self._now: frozenset = frozenset()  # the ways seen at the point deciding now
+        # A maze with ways at other angles (the mission's ``angled_ways``): the map's
+        # heading is checked against the encoders' on every straight segment.
+        self.angled = False  # (its state in way_angles' functions: _tokens, _arrived, _carry)
 
     # -- arrays ------------------------------------------------------------------------
     @property
@@ -238,22 +239,21 @@ class MappingNavigator(Navigator):
             if n == prev and outs is not None:
                 continue
             d = length(x - coord[0], y - coord[1])
-            agrees = outs is not None and self.ways[n] == outs
-            if not agrees and outs is not None and type(self.direction) is not int:
-                from linefollow_sim.controller.way_angles import same_ways
+            # 2: the ways agree; 1: all but one (angled mazes only); 0: they do not.
+            agrees = 2 if outs is not None and self.ways[n] == outs else 0
+            side = arrival_side
+            if outs is not None and self.angled:
+                # Ways at other angles, misread once, may read right now: matched in
+                # their order round the point (way_angles.agreement).
+                from linefollow_sim.controller.way_angles import agreement
 
-                agrees = same_ways(self.ways[n], outs)
+                agrees, side = agreement(self.ways[n], outs, arrival_side)
             if outs is not None and p.topology:
                 if not agrees:
                     continue  # a different kind of point cannot be this one
-                side = arrival_side
-                if type(side) is not int:
-                    from linefollow_sim.controller.way_angles import canonical
-
-                    side = canonical(self.ways[n], side)
                 if self.neighbour.get((n, side), prev) != prev:
                     continue  # that side of it leads somewhere else already
-            reach = wide if agrees else tol
+            reach = wide if agrees == 2 else tol
             if d < reach and d < best_d:
                 best, best_d = n, d
         return best
@@ -375,11 +375,22 @@ class MappingNavigator(Navigator):
         px, py = self.coordinate[prev]
         curve = self._curve(at)
         leave = self.direction  # the direction the segment left prev in
-        if curve is None:
+        fixed = None
+        if curve is None and self.angled:
+            # Left along another angle than the reading's (checked before the S-bend's
+            # test: a straight misread by 20 degrees ends far to the side of it).
+            from linefollow_sim.controller.way_angles import heading_check
+
+            fixed = heading_check(self, prev, leave, at)
+            if fixed is not None:
+                leave = fixed
+                dx, dy = unit(fixed)
+        if curve is None and fixed is None:
             curve = self._side_step(at)
         if curve is None:
             coord = (px + at.segment_m * dx, py + at.segment_m * dy)
-            self._learn_frame(at, leave)
+            if fixed is None:
+                self._learn_frame(at, leave)
         elif curve[0] == 0:  # an S-bend: a sideways step, no net turn
             vx, vy = curve[1]
             coord = (px + vx, py + vy)
@@ -388,6 +399,10 @@ class MappingNavigator(Navigator):
             coord = (px + vx, py + vy)
             self.direction = (leave - 1 + quarters) % 4 + 1  # arriving along the curve's end
             self._quarters += quarters
+        if self.angled:
+            from linefollow_sim.controller.way_angles import on_axis
+
+            self.direction = on_axis(self.direction)  # (way_angles.AXIS_RAD)
         outs = {absolute(self.direction, w) for w in ways} | {opposite(self.direction)}
         # Along an edge already driven the point is that edge's other end (topology check).
         known = self.neighbour.get((prev, leave)) if self.p.topology else None
@@ -417,15 +432,11 @@ class MappingNavigator(Navigator):
             self.driven.append(set())
         if at.goal:
             self.goal = n
-        if type(self.direction) is not int or len(self.ways[n] & _QUARTER_VALUES) < len(
-            self.ways[n]
-        ):
-            # Arrived along the way the point's own reading gave (ways at other angles
-            # are read a degree or two differently each time, or as a right angle:
-            # matched within a tolerance).
-            from linefollow_sim.controller.way_angles import canonical
+        if self.angled:
+            # Arrived along the way the map holds (way_angles.settle_arrival).
+            from linefollow_sim.controller.way_angles import settle_arrival
 
-            self.direction = opposite(canonical(self.ways[n], opposite(self.direction)))
+            self._tokens = settle_arrival(self, n, prev, known, ways, outs)
         self.point.append(n)
         self.driven[prev].add(leave)
         self.driven[n].add(opposite(self.direction))
@@ -492,15 +503,12 @@ class MappingNavigator(Navigator):
         self.coordinate = [(x, y) for x, y in coords]
 
     def _leave(self, n: int, direction: float) -> str:
-        way = relative_turn(self.direction, direction)
-        if type(direction) is int and type(self.direction) is int:
-            self._quarters += QUARTERS[(direction - self.direction) % 4]
-        else:
-            from linefollow_sim.controller.way_angles import nearest_way, turn_between
+        if self.angled:  # ways at any angle, as the robot reads them now
+            from linefollow_sim.controller.way_angles import leave_token
 
-            self._quarters += turn_between(self.direction, direction) / QUARTER
-            # The way as the robot reads it now (a degree or two off the map's).
-            way = nearest_way(way, self._now) or way
+            return leave_token(self, n, direction)
+        way = relative_turn(self.direction, direction)
+        self._quarters += QUARTERS[int(direction - self.direction) % 4]
         self.direction = direction
         return way
 
@@ -510,6 +518,12 @@ class MappingNavigator(Navigator):
         self._now = ways
         if self._plan is not None:
             return self._follow_plan(ways, at)
+        if self.angled:
+            from linefollow_sim.controller.way_angles import named_again
+
+            again, at = named_again(self, ways, at)
+            if again:
+                return again
         n = self._arrive(ways, at)
         if n < 0:
             return STOP_HERE  # over the point budget (failure set)
@@ -518,6 +532,10 @@ class MappingNavigator(Navigator):
             self._route.pop(0)
             return self._leave(n, self.leaving[(n, self._route[0])])
         self._route = []  # arrived (or somewhere unexpected): decide afresh
+        return self._decide(n)
+
+    def _decide(self, n: int) -> str:
+        """At point ``n``, no trip under way: the next open way, near or far."""
         open_ways = sorted(self.ways[n] - self.driven[n])
         if open_ways:
             return self._leave(n, open_ways[0])
@@ -593,10 +611,10 @@ class MappingNavigator(Navigator):
         # Arrived along the edge from the plan's last point (a curve ends turned).
         self.direction = opposite(self.leaving[(n, plan[i - 1])])
         way = relative_turn(self.direction, self.leaving[(n, target)])
-        if way not in ways and (way[:1] in ("+", "-") or len(ways) > len(ways & _AXES)):
-            from linefollow_sim.controller.way_angles import nearest_way
+        if self.angled:
+            from linefollow_sim.controller.way_angles import plan_token
 
-            way = nearest_way(way, ways) or way
+            way = plan_token(self, self.leaving[(n, target)], ways)
         if way not in ways and not (way[:1] in ("+", "-") and ways):
             self.failure = LOST
             self.failure_reason = (

@@ -153,7 +153,12 @@ class TurnPhase(Phase):
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         turned = (m.odo.rotation_rad - self.start_rad) * self.direction
         if turned > self.max_rad:
-            return m.fail(f"turn found no line within {math.degrees(self.max_rad):.0f} deg")
+            if not (m.p.angled_ways and self.max_rad < m.p.max_back_rad):
+                return m.fail(f"turn found no line within {math.degrees(self.max_rad):.0f} deg")
+            from linefollow_sim.controller.mission.angled import missed_turn
+
+            if missed_turn(self, m, turned):
+                return STOP  # (the next tick turns towards the new window)
         duty = m.p.turn_duty
         if self.blind:
             # By the encoders alone: slow down over the last degrees, or the brake carries
