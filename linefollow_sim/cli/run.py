@@ -303,7 +303,25 @@ def _finish(spec: RunSpec, args: argparse.Namespace, extra: dict[str, Any] | Non
     report.update(extra or {})
     write_run_outputs(result, report, args)
     print(summary_line(report, args.out))
+    output = report.get("firmware_output")
+    if output and not getattr(args, "quiet", False):
+        print(firmware_output_text(output), file=sys.stderr)
     return EXIT_OK if result.status == "ok" else EXIT_FAILED
+
+
+SHOWN_OUTPUT_LINES = 40
+
+
+def firmware_output_text(output: dict[str, Any]) -> str:
+    """A firmware's own output (its print, in its own process) for the terminal: the
+    last ``SHOWN_OUTPUT_LINES`` lines, headed by how much there was and where the rest is."""
+    lines = output["tail"].splitlines()
+    shown = lines[-SHOWN_OUTPUT_LINES:]
+    more = len(lines) - len(shown)
+    kept = " (the last 8 KB in the report's firmware_output)" if output["bytes"] > 8192 else ""
+    head = f"firmware output, {output['bytes']} bytes{kept}"
+    head += f"; its last {len(shown)} lines:" if more or kept else ":"
+    return "\n".join([head, *("  " + line for line in shown)])
 
 
 def cmd_run(args: argparse.Namespace) -> int:

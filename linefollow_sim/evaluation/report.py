@@ -262,6 +262,9 @@ def build_report(result: RunResult) -> dict[str, Any]:
         report["firmware_record_problems"] = record.problems
     if result.error:
         report["firmware_error"] = result.error
+    if result.firmware_output is not None and result.firmware_output[0]:
+        total, tail = result.firmware_output
+        report["firmware_output"] = {"bytes": total, "tail": tail}
     # The judges' sections, present where the floor has them.
     for key, section in (
         ("race", result.race),

@@ -89,6 +89,8 @@ class RunResult:
     transport: str = ""  # how the firmware ran: in-process | process
     off_line: dict[str, Any] | None = None  # time and distance off the line (sim/offline.py)
     stop_box: dict[str, Any] | None = None  # a contest floor: the chassis against the stop box
+    # A firmware in its own process: (bytes it wrote to standard error, their tail)
+    firmware_output: tuple[int, str] | None = None
 
     def stage(self, name: str) -> StageResult | None:
         return next((st for st in self.stages if st.name == name), None)
@@ -396,6 +398,7 @@ def simulate(
     run = _Run(spec, floor)
     link: Link | None = None
     report: dict[str, Any] = {}
+    output = None
     try:
         link = open_link(spec.firmware, spec.firmware_geometry(), run.tick_s)
         if wrap is not None:
@@ -407,6 +410,7 @@ def simulate(
     finally:
         if link is not None:
             link.close()
+            output = link.output()
     run.log.finish()
     run.verdict(link)
     world = run.world
@@ -433,4 +437,5 @@ def simulate(
         transport="in-process" if spec.firmware.runs_in_process else "process",
         off_line=run.offline.report(),
         stop_box=run.stop_box,
+        firmware_output=output,
     )

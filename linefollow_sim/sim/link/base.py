@@ -99,6 +99,12 @@ class Link:
     def close(self) -> None:
         """Let the firmware go (a process is ended, whatever it is doing)."""
 
+    def output(self) -> tuple[int, str] | None:
+        """What a firmware in its own process wrote to its standard error (its ``print``):
+        (bytes in all, the last ``STDERR_KEEP`` of them as text); None in-process, where
+        it printed straight to the simulator's own streams."""
+        return None
+
     def points_mapped(self) -> int | None:
         """For a progress line: the built-in mapping's point count (None elsewhere)."""
         return None

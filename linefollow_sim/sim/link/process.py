@@ -74,11 +74,12 @@ class _StderrTail:
         self._thread.join(wait_s)
         return not self._thread.is_alive()
 
-    def text(self, wait_s: float = 0.2) -> str:
+    def text(self, wait_s: float = 0.2, marker: bool = True) -> str:
+        """The tail as text; ``marker``: headed by how many bytes came before it."""
         self._thread.join(wait_s)
         data = b"".join(self._tail)[-STDERR_KEEP:]
         text = data.decode("utf-8", "replace").strip()
-        if self.total > len(data):
+        if marker and self.total > len(data):
             text = f"[... {self.total - len(data)} earlier bytes]\n" + text
         return text
 
@@ -352,6 +353,9 @@ class ProcessLink(Link):
             return report_from_json(body)
         except WallError as exc:
             raise FirmwareFault(str(exc)) from None
+
+    def output(self) -> tuple[int, str] | None:
+        return self._stderr.total, self._stderr.text(0.2, marker=False)
 
     def close(self) -> None:
         """Kill the child's whole process group, whatever it is doing, and reap it."""
