@@ -58,6 +58,49 @@ def chosen_tick_core(choice: str | None = None) -> str:
     raise InputError(f"{CORE_ENV} must be auto, python or compiled, not {choice!r}")
 
 
+def wheel_motors(
+    params: RobotParams, truth: RobotTruth, dt_s: float
+) -> tuple[WheelMotor, WheelMotor]:
+    """The (left, right) wheel and motor models of this robot: its motors' no-load speeds,
+    its true wheel diameters, each wheel's share of the chassis' weight as the tyre's load,
+    stepped every ``dt_s`` (s)."""
+    ch, wh = params.chassis, params.wheel
+    load = ch.mass_kg * GRAVITY_MPS2 * ch.wheel_load_fraction / 2
+    w_left, w_right = params.motor.no_load_speeds_radps()
+    common: dict[str, Any] = dict(
+        stall_torque_nm=params.motor.stall_torque_nm,
+        inertia_kgm2=wh.inertia_kgm2,
+        longitudinal_stiffness_n_per_mps=wh.longitudinal_stiffness_n_per_mps,
+        lateral_stiffness_n_per_mps=wh.lateral_stiffness_n_per_mps,
+        max_friction_n=wh.grip_mu * load,
+        dt_s=dt_s,
+        backlash_rad=params.motor.backlash_rad,
+        slip_ratio=(
+            (wh.slip_stiffness_n, wh.cornering_stiffness_n_per_rad, wh.slip_floor_mps)
+            if wh.tyre == "slip_ratio"
+            else None
+        ),
+        lateral_max_n=wh.lateral_grip_mu * load if wh.lateral_grip_mu else None,
+    )
+    # Rolling resistance is a moment c_rr N r against the wheel's roll: it adds to the
+    # gearbox's friction, both resisting the spin (0 + 0 when both are off).
+    fric, crr = params.motor.friction_torque_nm, wh.rolling_resistance
+    r_left, r_right = truth.left_wheel_diameter_m / 2, truth.right_wheel_diameter_m / 2
+    left = WheelMotor(
+        no_load_speed_radps=w_left,
+        wheel_radius_m=r_left,
+        friction_torque_nm=fric + crr * load * r_left,
+        **common,
+    )
+    right = WheelMotor(
+        no_load_speed_radps=w_right,
+        wheel_radius_m=r_right,
+        friction_torque_nm=fric + crr * load * r_right,
+        **common,
+    )
+    return left, right
+
+
 class World:
     """One robot on one floor. Pose is the axle midpoint (x_m, y_m) and heading (rad)."""
 
@@ -85,41 +128,9 @@ class World:
         self._body = body_access(self.space, self.body, fast_body_access)
         self._kernels = self._body.kernels()
 
-        load = ch.mass_kg * GRAVITY_MPS2 * ch.wheel_load_fraction / 2
-        wh = params.wheel
         w_left, w_right = params.motor.no_load_speeds_radps()
         self._no_load = w_left, w_right
-        common: dict[str, Any] = dict(
-            stall_torque_nm=params.motor.stall_torque_nm,
-            inertia_kgm2=params.wheel.inertia_kgm2,
-            longitudinal_stiffness_n_per_mps=params.wheel.longitudinal_stiffness_n_per_mps,
-            lateral_stiffness_n_per_mps=params.wheel.lateral_stiffness_n_per_mps,
-            max_friction_n=params.wheel.grip_mu * load,
-            dt_s=dt_s,
-            backlash_rad=params.motor.backlash_rad,
-            slip_ratio=(
-                (wh.slip_stiffness_n, wh.cornering_stiffness_n_per_rad, wh.slip_floor_mps)
-                if wh.tyre == "slip_ratio"
-                else None
-            ),
-            lateral_max_n=wh.lateral_grip_mu * load if wh.lateral_grip_mu else None,
-        )
-        # Rolling resistance is a moment c_rr N r against the wheel's roll: it adds to the
-        # gearbox's friction, both resisting the spin (0 + 0 when both are off).
-        fric, crr = params.motor.friction_torque_nm, wh.rolling_resistance
-        r_left, r_right = truth.left_wheel_diameter_m / 2, truth.right_wheel_diameter_m / 2
-        self.left = WheelMotor(
-            no_load_speed_radps=w_left,
-            wheel_radius_m=r_left,
-            friction_torque_nm=fric + crr * load * r_left,
-            **common,
-        )
-        self.right = WheelMotor(
-            no_load_speed_radps=w_right,
-            wheel_radius_m=r_right,
-            friction_torque_nm=fric + crr * load * r_right,
-            **common,
-        )
+        self.left, self.right = wheel_motors(params, truth, dt_s)
         self.ir = IRArray(params.ir, truth, floor, rng, control_period_s, params.nominal)
         enc = params.encoder
         # After the IR array's draws: a robot with even poles keeps its random stream.
