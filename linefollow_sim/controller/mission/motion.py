@@ -88,9 +88,24 @@ class LineAxis:
     distance are left out: as the array nears a junction (or a tape's end) its outer
     sensors already see the other tape (a 2 mm footprint), which pulls the line's position
     over by a centimetre and would tilt the estimate by several degrees.
+
+    On a curve the window's mean lags the line's direction where the window ends by the
+    curvature times the distance from the window's centre to there: on a 24 cm radius
+    (``paper_fig2_curved.toml``'s) about 14 degrees, and every follower met the junction at
+    the curve's end 17 to 20 degrees off, the held direction steering the robot off the
+    line ahead. The held direction (:meth:`hold`) adds that lag back where the line is seen
+    to curve: the same estimate over each ``BLOCK_M`` of following since the last junction,
+    the last ``BLOCKS`` of them turning one way, step by step, by more than
+    ``CURVE_TURN_RAD`` in all, which is beyond what the followers' swing gives on a
+    straight line (their blocks' spread there stays under 11 degrees on every bundled maze,
+    16 seeds, default and harsh settings). The curvature is that turn over the distance
+    between the first and the last block's centres.
     """
 
     SKIP_M = 0.01
+    BLOCK_M = 0.05
+    BLOCKS = 3
+    CURVE_TURN_RAD = 0.2618  # 15 degrees
 
     def __init__(self, window_m: float, sensor_offset_m: float, samples: int = 400) -> None:
         self.window_m = window_m
@@ -98,16 +113,50 @@ class LineAxis:
         # (distance m, rotation rad, line offset m, odometry x m, y m)
         self._samples = RecentRows(samples, 5)
         self.held_rad = 0.0
+        # The block being summed: its first row (distance, rotation, offset), its last
+        # row's distance and rotation, the area under the rotation; rows in it (0: none).
+        self._block_rows = 0
+        self._b0_s = self._b0_psi = self._b0_off = 0.0
+        self._b1_s = self._b1_psi = 0.0
+        self._block_area = 0.0
+        # The last finished blocks, BLOCKS and one that may reach into the skipped stretch:
+        # (first distance, last distance, direction).
+        self._blocks = RecentRows(self.BLOCKS + 1, 3)
 
     def add(self, s_m: float, rotation_rad: float, offset_m: float, x_m: float, y_m: float) -> None:
         self._samples.append((s_m, rotation_rad, offset_m, x_m, y_m))
+        if not self._block_rows:
+            self._start_block(s_m, rotation_rad, offset_m)
+            return
+        self._block_area += 0.5 * (self._b1_psi + rotation_rad) * (s_m - self._b1_s)
+        self._b1_s, self._b1_psi = s_m, rotation_rad
+        self._block_rows += 1
+        span = s_m - self._b0_s
+        if span >= self.BLOCK_M:
+            swing = offset_m - self._b0_off + self.sensor_offset_m * (rotation_rad - self._b0_psi)
+            self._blocks.append((self._b0_s, s_m, (self._block_area + swing) / span))
+            self._start_block(s_m, rotation_rad, offset_m)
+
+    def _start_block(self, s_m: float, rotation_rad: float, offset_m: float) -> None:
+        self._block_rows = 1
+        self._b0_s = self._b1_s = s_m
+        self._b0_psi = self._b1_psi = rotation_rad
+        self._b0_off = offset_m
+        self._block_area = 0.0
 
     def clear(self) -> None:
         self._samples.clear()
+        self._blocks.clear()
+        self._block_rows = 0
 
     def mean(self, s_m: float, fallback_rad: float) -> float:
         """The line's direction over the last ``window_m`` before ``s_m`` (``fallback_rad``
         if nothing was followed)."""
+        return self._mean(s_m, fallback_rad)[0]
+
+    def _mean(self, s_m: float, fallback_rad: float) -> tuple:
+        """(direction, the window's centre distance): :meth:`mean`'s, and where along the
+        travel it is measured (``s_m`` with nothing followed)."""
         last = s_m - self.SKIP_M
         first = last - self.window_m
         rows = self._samples
@@ -132,14 +181,38 @@ class LineAxis:
             d1, psi1, off1 = d, psi, data[j + 2]
             n += 1
         if not n:
-            return fallback_rad
+            return fallback_rad, s_m
         span = d1 - d0
         if span < 0.02:  # too little following to read the swing from
-            return total / n
+            return total / n, 0.5 * (d0 + d1)
         # The mean over distance, not over ticks: the robot creeps right after a turn,
         # where its heading is furthest off, and a tick mean would weight that most.
         mean = area / span
-        return mean + (off1 - off0 + self.sensor_offset_m * (psi1 - psi0)) / span
+        return mean + (off1 - off0 + self.sensor_offset_m * (psi1 - psi0)) / span, 0.5 * (d0 + d1)
+
+    def curvature(self, s_m: float) -> float:
+        """The line's curvature (rad/m, left positive) from the blocks finished
+        ``SKIP_M`` before ``s_m``: 0 unless the last ``BLOCKS`` turn one way, each block
+        on from the one before, by more than ``CURVE_TURN_RAD`` in all."""
+        blocks = self._blocks
+        n = len(blocks)
+        data = blocks.values
+        # The newest block wholly before what the junction's tape pulls, and BLOCKS - 1 more.
+        while n and data[blocks.offset(n - 1) + 1] > s_m - self.SKIP_M:
+            n -= 1
+        if n < self.BLOCKS:
+            return 0.0
+        first = blocks.offset(n - self.BLOCKS)
+        last = blocks.offset(n - 1)
+        turn = data[last + 2] - data[first + 2]
+        if abs(turn) <= self.CURVE_TURN_RAD:
+            return 0.0
+        for i in range(n - self.BLOCKS + 1, n):
+            step = data[blocks.offset(i) + 2] - data[blocks.offset(i - 1) + 2]
+            if step * turn <= 0.0:
+                return 0.0
+        centres = 0.5 * (data[last] + data[last + 1]) - 0.5 * (data[first] + data[first + 1])
+        return turn / centres if centres > 0.0 else 0.0
 
     def side_reference(self, s_m: float, sensor_offset_m: float) -> tuple:
         """(side_m, x_m, y_m): the axle's offset from the line (left positive) where the
@@ -171,5 +244,11 @@ class LineAxis:
         return side - (x_m - x0) * math.sin(heading) + (y_m - y0) * math.cos(heading)
 
     def hold(self, s_m: float, fallback_rad: float) -> None:
-        """From here on hold the line's present direction."""
-        self.held_rad = self.mean(s_m, fallback_rad)
+        """From here on hold the line's present direction: the window's mean, plus, on a
+        curve, the line's turn from the window's centre to ``s_m``. The blocks start
+        again: the stretch of line they measure ends here."""
+        mean, centre = self._mean(s_m, fallback_rad)
+        kappa = self.curvature(s_m)
+        self.held_rad = mean + kappa * (s_m - centre) if kappa else mean
+        self._blocks.clear()
+        self._block_rows = 0
