@@ -4,13 +4,14 @@ While the array crosses a junction the robot holds the line's direction by its e
 (the array cannot steer there). A side branch is the whole half of the array dark, or all
 of it but one sensor (a tape gap or worn edge out on the branch: ``branch_marks``), at any
 tick of the crossing; the crossing ends when both outermost sensors see floor again (and
-neither half shows a branch). Tape under the array anywhere from ``probe_from_m`` to
-``probe_ahead_m`` further on is the way on (met 30 degrees off the line, the line ahead
-sits under an outermost sensor; a tape gap there hides part of the window, not all of it).
-The junction centre is midway between the first and the last dark reading, one sensor
-offset ahead of where the array saw it. Then the navigator decides: straight on (back to
-``follow``), or drive the axle onto the centre (``to_centre``) and turn there. Dark under
-the whole array for longer than ``end_zone_m`` is the end zone (phase ``end_zone``).
+neither half shows a branch), half a tape width on from its start at the soonest. Tape
+under the array anywhere from ``probe_from_m`` to ``probe_ahead_m`` further on is the way
+on (met 30 degrees off the line, the line ahead sits under an outermost sensor; a tape gap
+there hides part of the window, not all of it). The junction centre is midway between the
+first and the last dark reading, one sensor offset ahead of where the array saw it. Then
+the navigator decides: straight on (back to ``follow``), or drive the axle onto the centre
+(``to_centre``) and turn there. Dark under the whole array for longer than ``end_zone_m``
+is the end zone (phase ``end_zone``).
 
 The robot rarely crosses a junction exactly on its line: a few millimetres to one side,
 which after a turn becomes a few millimetres along the next segment, and it brakes a
@@ -91,7 +92,12 @@ class CrossingPhase(Phase):
             lm, rm = mask & m.left_group, mask & m.right_group
             left = self.side(m, LEFT, lm in m.left_marks, lm == m.left_weak)
             right = self.side(m, RIGHT, rm in m.right_marks, rm == m.right_weak)
-            if not (left or right or mask & m.outer_sensors):
+            # A tape under the array darkens each sensor for at least its width, so the
+            # crossing is not behind the array before it has moved half a width on (less
+            # is noise at the tape's near edge: the paper's follower, braked for a pivot
+            # there, has the array creep a millimetre across grey readings).
+            half_on = m.edge_s - self.begin_s >= 0.5 * p.line_width_m
+            if half_on and not (left or right or mask & m.outer_sensors):
                 self.end_s = m.edge_s
         elif s < self.end_s + m.probe_m:
             if mask and s >= self.end_s + m.probe_from_m:
