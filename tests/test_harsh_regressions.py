@@ -11,7 +11,7 @@ import pytest
 from linefollow_sim.controller.contract import RobotGeometry
 from linefollow_sim.controller.mission import Mission, MissionParams
 from linefollow_sim.controller.navigation import Navigator
-from linefollow_sim.controller.vocab import BACK
+from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
 from linefollow_sim.evaluation.report import build_report
 from linefollow_sim.robot.params import RobotParams
 from linefollow_sim.sim.loop import simulate
@@ -97,3 +97,43 @@ def test_a_sagging_battery_does_not_stall_the_blind_turn(seed):
     report = build_report(simulate(RunSpec(maze, robot=robot, seed=0)))
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"]
+
+
+def test_a_crossing_begun_at_a_tapes_near_edge_lasts_half_a_tape_width():
+    # The paper follower braked for a pivot with its array on a junction's near edge:
+    # the grey readings there showed the right half dark, then, a millimetre of creep
+    # later, the line alone, and the crossing ended before the array had crossed the
+    # tape: the left branch, dark under the whole array next, was never read.
+    m = Mission(G, MissionParams(), Scripted(STRAIGHT))
+    nav = m.navigator
+    m.go("follow")
+    m.open_segment(-1)
+    s = 0.5
+    m.edge_s = s
+    m.following.step(m, 2.0, s, 0b10110000, -0.009)  # the right half but one: a branch
+    assert m.phase == "crossing"
+    masks = [0b00011000] + [0xFF] * 19 + [0b00011000] * 40  # creep, the tape, the line on
+    for k, mask in enumerate(masks):
+        s += 0.0005 if k == 0 else 0.001
+        m.edge_s = s
+        m.crossing.step(m, 2.1 + 0.002 * k, s, mask, 0.0)
+        if m.phase != "crossing":
+            break
+    assert nav.asked == [(frozenset({LEFT, RIGHT, STRAIGHT}), False)]
+
+
+def test_paper_fig2_curved_paper_seed_4_harsh_reads_the_end_zone_in_the_fast_run():
+    # Was `lost` in the fast run: braked for a pivot on the end zone's edge, the crossing
+    # ended a millimetre after it began, and the zone's dark was read as a T (straight,
+    # right) 1.5 cm in: past the plan's last point without an end zone.
+    maze = load_maze(ROOT / "mazes" / "paper_fig2_curved.toml")
+    spec = RunSpec(
+        maze,
+        robot=_harsh_robot(),
+        seed=4,
+        firmware=FirmwareSpec(params=MissionParams(follower="paper")),
+    )
+    report = build_report(simulate(spec))
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"]
+    assert report["fast_run"]["stopped_in_end_zone"]

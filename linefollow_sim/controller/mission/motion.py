@@ -7,6 +7,12 @@ import math
 
 from linefollow_sim.controller.window import RecentRows, RecentWindow
 
+# The line's curve, read over following between junctions (LineAxis.hold): blocks this
+# long, this many of them, turning one way by more than this in all.
+BLOCK_M = 0.05
+BLOCKS = 3
+CURVE_TURN_RAD = 0.2618  # 15 degrees
+
 
 def ramp(current: float, target: float, step: float) -> float:
     """Move ``current`` towards ``target``: at once towards zero, by ``step`` away from it."""
@@ -92,20 +98,17 @@ class LineAxis:
     On a curve the window's mean lags the line's direction where the window ends by the
     curvature times the distance from the window's centre to there: on a 24 cm radius
     (``paper_fig2_curved.toml``'s) about 14 degrees, and every follower met the junction at
-    the curve's end 17 to 20 degrees off, the held direction steering the robot off the
-    line ahead. The held direction (:meth:`hold`) adds that lag back where the line is seen
-    to curve: the same estimate over each ``BLOCK_M`` of following since the last junction,
-    the last ``BLOCKS`` of them turning one way, step by step, by more than
-    ``CURVE_TURN_RAD`` in all, which is beyond what the followers' swing gives on a
-    straight line (their blocks' spread there stays under 11 degrees on every bundled maze,
-    16 seeds, default and harsh settings). The curvature is that turn over the distance
-    between the first and the last block's centres.
+    the curve's end 17 to 20 degrees off, the held direction steering the robot off the line
+    ahead. The held direction (:meth:`hold`) adds that lag back where the line is seen to
+    curve: the same estimate over each ``BLOCK_M`` (5 cm) of following since the last
+    junction, the last ``BLOCKS`` (3) of them turning one way, step by step, by more than
+    ``CURVE_TURN_RAD`` (15 degrees) in all, which is beyond what the followers' swing gives
+    on a straight line (their blocks' spread there stays under 11 degrees on every bundled
+    maze, 16 seeds, default and harsh settings). The curvature is that turn over the
+    distance between the first and the last block's centres.
     """
 
     SKIP_M = 0.01
-    BLOCK_M = 0.05
-    BLOCKS = 3
-    CURVE_TURN_RAD = 0.2618  # 15 degrees
 
     def __init__(self, window_m: float, sensor_offset_m: float, samples: int = 400) -> None:
         self.window_m = window_m
@@ -121,7 +124,7 @@ class LineAxis:
         self._block_area = 0.0
         # The last finished blocks, BLOCKS and one that may reach into the skipped stretch:
         # (first distance, last distance, direction).
-        self._blocks = RecentRows(self.BLOCKS + 1, 3)
+        self._blocks = RecentRows(BLOCKS + 1, 3)
 
     def add(self, s_m: float, rotation_rad: float, offset_m: float, x_m: float, y_m: float) -> None:
         self._samples.append((s_m, rotation_rad, offset_m, x_m, y_m))
@@ -132,7 +135,7 @@ class LineAxis:
         self._b1_s, self._b1_psi = s_m, rotation_rad
         self._block_rows += 1
         span = s_m - self._b0_s
-        if span >= self.BLOCK_M:
+        if span >= BLOCK_M:
             swing = offset_m - self._b0_off + self.sensor_offset_m * (rotation_rad - self._b0_psi)
             self._blocks.append((self._b0_s, s_m, (self._block_area + swing) / span))
             self._start_block(s_m, rotation_rad, offset_m)
@@ -200,14 +203,14 @@ class LineAxis:
         # The newest block wholly before what the junction's tape pulls, and BLOCKS - 1 more.
         while n and data[blocks.offset(n - 1) + 1] > s_m - self.SKIP_M:
             n -= 1
-        if n < self.BLOCKS:
+        if n < BLOCKS:
             return 0.0
-        first = blocks.offset(n - self.BLOCKS)
+        first = blocks.offset(n - BLOCKS)
         last = blocks.offset(n - 1)
         turn = data[last + 2] - data[first + 2]
-        if abs(turn) <= self.CURVE_TURN_RAD:
+        if abs(turn) <= CURVE_TURN_RAD:
             return 0.0
-        for i in range(n - self.BLOCKS + 1, n):
+        for i in range(n - BLOCKS + 1, n):
             step = data[blocks.offset(i) + 2] - data[blocks.offset(i - 1) + 2]
             if step * turn <= 0.0:
                 return 0.0
