@@ -8,9 +8,8 @@ import math
 from linefollow_sim.controller.window import RecentRows, RecentWindow
 
 # The line's curve, read over following between junctions (LineAxis.hold): blocks this
-# long, this many of them, turning one way by more than this in all.
+# long, the last three of them turning one way by more than this in all.
 BLOCK_M = 0.05
-BLOCKS = 3
 CURVE_TURN_RAD = 0.2618  # 15 degrees
 
 
@@ -101,7 +100,7 @@ class LineAxis:
     the curve's end 17 to 20 degrees off, the held direction steering the robot off the line
     ahead. The held direction (:meth:`hold`) adds that lag back where the line is seen to
     curve: the same estimate over each ``BLOCK_M`` (5 cm) of following since the last
-    junction, the last ``BLOCKS`` (3) of them turning one way, step by step, by more than
+    junction, the last three of them turning one way, step by step, by more than
     ``CURVE_TURN_RAD`` (15 degrees) in all, which is beyond what the followers' swing gives
     on a straight line (their blocks' spread there stays under 11 degrees on every bundled
     maze, 16 seeds, default and harsh settings). The curvature is that turn over the
@@ -116,50 +115,35 @@ class LineAxis:
         # (distance m, rotation rad, line offset m, odometry x m, y m)
         self._samples = RecentRows(samples, 5)
         self.held_rad = 0.0
-        # The block being summed: its first row (distance, rotation, offset), its last
-        # row's distance and rotation, the area under the rotation; rows in it (0: none).
-        self._block_rows = 0
-        self._b0_s = self._b0_psi = self._b0_off = 0.0
-        self._b1_s = self._b1_psi = 0.0
-        self._block_area = 0.0
-        # The last finished blocks, BLOCKS and one that may reach into the skipped stretch:
-        # (first distance, last distance, direction).
-        self._blocks = RecentRows(BLOCKS + 1, 3)
+        # The line's direction over each BLOCK_M of following since the last junction (the
+        # window's formula: the area under the rotation, plus offset + L rotation, from
+        # where the block began to where it ended, over its length), the last four.
+        self._blocks: list = []
+        self._area = self._s = self._psi = self._mark_v = 0.0
+        self._mark_s = -1.0  # where the present block began (-1: none yet)
 
     def add(self, s_m: float, rotation_rad: float, offset_m: float, x_m: float, y_m: float) -> None:
         self._samples.append((s_m, rotation_rad, offset_m, x_m, y_m))
-        if not self._block_rows:
-            self._start_block(s_m, rotation_rad, offset_m)
-            return
-        self._block_area += 0.5 * (self._b1_psi + rotation_rad) * (s_m - self._b1_s)
-        self._b1_s, self._b1_psi = s_m, rotation_rad
-        self._block_rows += 1
-        span = s_m - self._b0_s
+        self._area += 0.5 * (self._psi + rotation_rad) * (s_m - self._s)
+        self._s, self._psi = s_m, rotation_rad
+        span = s_m - self._mark_s
         if span >= BLOCK_M:
-            swing = offset_m - self._b0_off + self.sensor_offset_m * (rotation_rad - self._b0_psi)
-            self._blocks.append((self._b0_s, s_m, (self._block_area + swing) / span))
-            self._start_block(s_m, rotation_rad, offset_m)
-
-    def _start_block(self, s_m: float, rotation_rad: float, offset_m: float) -> None:
-        self._block_rows = 1
-        self._b0_s = self._b1_s = s_m
-        self._b0_psi = self._b1_psi = rotation_rad
-        self._b0_off = offset_m
-        self._block_area = 0.0
+            v = self._area + offset_m + self.sensor_offset_m * rotation_rad
+            if self._mark_s >= 0.0:
+                blocks = self._blocks
+                blocks.append((v - self._mark_v) / span)
+                if len(blocks) > 4:
+                    blocks.pop(0)
+            self._mark_s, self._mark_v = s_m, v
 
     def clear(self) -> None:
         self._samples.clear()
-        self._blocks.clear()
-        self._block_rows = 0
+        self._blocks = []
+        self._mark_s = -1.0
 
     def mean(self, s_m: float, fallback_rad: float) -> float:
         """The line's direction over the last ``window_m`` before ``s_m`` (``fallback_rad``
         if nothing was followed)."""
-        return self._mean(s_m, fallback_rad)[0]
-
-    def _mean(self, s_m: float, fallback_rad: float) -> tuple:
-        """(direction, the window's centre distance): :meth:`mean`'s, and where along the
-        travel it is measured (``s_m`` with nothing followed)."""
         last = s_m - self.SKIP_M
         first = last - self.window_m
         rows = self._samples
@@ -184,38 +168,14 @@ class LineAxis:
             d1, psi1, off1 = d, psi, data[j + 2]
             n += 1
         if not n:
-            return fallback_rad, s_m
+            return fallback_rad
         span = d1 - d0
         if span < 0.02:  # too little following to read the swing from
-            return total / n, 0.5 * (d0 + d1)
+            return total / n
         # The mean over distance, not over ticks: the robot creeps right after a turn,
         # where its heading is furthest off, and a tick mean would weight that most.
         mean = area / span
-        return mean + (off1 - off0 + self.sensor_offset_m * (psi1 - psi0)) / span, 0.5 * (d0 + d1)
-
-    def curvature(self, s_m: float) -> float:
-        """The line's curvature (rad/m, left positive) from the blocks finished
-        ``SKIP_M`` before ``s_m``: 0 unless the last ``BLOCKS`` turn one way, each block
-        on from the one before, by more than ``CURVE_TURN_RAD`` in all."""
-        blocks = self._blocks
-        n = len(blocks)
-        data = blocks.values
-        # The newest block wholly before what the junction's tape pulls, and BLOCKS - 1 more.
-        while n and data[blocks.offset(n - 1) + 1] > s_m - self.SKIP_M:
-            n -= 1
-        if n < BLOCKS:
-            return 0.0
-        first = blocks.offset(n - BLOCKS)
-        last = blocks.offset(n - 1)
-        turn = data[last + 2] - data[first + 2]
-        if abs(turn) <= CURVE_TURN_RAD:
-            return 0.0
-        for i in range(n - BLOCKS + 1, n):
-            step = data[blocks.offset(i) + 2] - data[blocks.offset(i - 1) + 2]
-            if step * turn <= 0.0:
-                return 0.0
-        centres = 0.5 * (data[last] + data[last + 1]) - 0.5 * (data[first] + data[first + 1])
-        return turn / centres if centres > 0.0 else 0.0
+        return mean + (off1 - off0 + self.sensor_offset_m * (psi1 - psi0)) / span
 
     def side_reference(self, s_m: float, sensor_offset_m: float) -> tuple:
         """(side_m, x_m, y_m): the axle's offset from the line (left positive) where the
@@ -248,10 +208,18 @@ class LineAxis:
 
     def hold(self, s_m: float, fallback_rad: float) -> None:
         """From here on hold the line's present direction: the window's mean, plus, on a
-        curve, the line's turn from the window's centre to ``s_m``. The blocks start
+        curve, the line's turn from the window's centre to ``s_m`` (the last three
+        blocks' turn over the 2 ``BLOCK_M`` between their centres). The blocks start
         again: the stretch of line they measure ends here."""
-        mean, centre = self._mean(s_m, fallback_rad)
-        kappa = self.curvature(s_m)
-        self.held_rad = mean + kappa * (s_m - centre) if kappa else mean
-        self._blocks.clear()
-        self._block_rows = 0
+        held = self.mean(s_m, fallback_rad)
+        b = self._blocks
+        # Not a block that reaches into what the junction's tape pulls.
+        k = len(b) - 1 if self._mark_s > s_m - self.SKIP_M else len(b)
+        if k >= 3:
+            turn = b[k - 1] - b[k - 3]
+            step1, step2 = b[k - 2] - b[k - 3], b[k - 1] - b[k - 2]
+            if abs(turn) > CURVE_TURN_RAD and step1 * turn > 0.0 and step2 * turn > 0.0:
+                held += turn * (self.SKIP_M + 0.5 * self.window_m) / (2 * BLOCK_M)
+        self.held_rad = held
+        self._blocks = []
+        self._mark_s = -1.0
