@@ -20,8 +20,6 @@ keeps the axle's side offset from the line (from the array's last reading before
 junction and the encoders since), so that segments end and start at the junction itself.
 """
 
-import math
-
 from linefollow_sim.controller.contract import STOP
 from linefollow_sim.controller.line_sensor import one_dark_run
 from linefollow_sim.controller.mission.events import decide
@@ -33,8 +31,6 @@ if TYPE_CHECKING:
     from linefollow_sim.controller.mission.mission import Mission
 
 HISTORY = 64  # the mask's last changes kept (as the follow phase keeps them)
-SKEW = 0.36  # tan 20 degrees: a branch this far off square is read by angle
-SKEW_ONE_SIDE = 0.7  # tan 35 degrees: the same from one side's stretches alone
 
 
 class CrossingPhase(Phase):
@@ -106,19 +102,19 @@ class CrossingPhase(Phase):
             if mask:
                 self.ways.add(STRAIGHT)
             centre_s = 0.5 * (self.begin_s + self.end_s) + m.branch_offset_m
-            if (
-                m.p.angled_ways
-                and not m.g.sensor_x_m
-                and (mask and not one_dark_run(mask) or self.skewed(m, f.history))
-            ):
-                # Not a right angle (a second tape beside the one ahead past the crossing,
-                # or a branch askew; not the tape ahead off the middle alone: a curve
-                # leaving the junction puts it there too): read on by angle
-                # (mission/angled.py; on a board whose sensors are one row, which the
-                # reading assumes).
-                from linefollow_sim.controller.mission.angled import read_on
+            if m.p.angled_ways and not m.g.sensor_x_m:
+                # (Imported here: off the heap of a run on right angles.)
+                from linefollow_sim.controller.mission.skew import skewed
 
-                return read_on(m, t, s, self.begin_s, mask, offset)
+                if mask and not one_dark_run(mask) or skewed(m, self.begin_s, f.history):
+                    # Not a right angle (a second tape beside the one ahead past the
+                    # crossing, or a branch askew; not the tape ahead off the middle alone:
+                    # a curve leaving the junction puts it there too): read on by angle
+                    # (mission/angled.py; on a board whose sensors are one row, which the
+                    # reading assumes).
+                    from linefollow_sim.controller.mission.angled import read_on
+
+                    return read_on(m, t, s, self.begin_s, mask, offset)
             choice = decide(m, t, frozenset(self.ways), centre_s - s, self.axle_side_m(m))
             if m.status != RUNNING:
                 return STOP
@@ -148,54 +144,6 @@ class CrossingPhase(Phase):
         if m.edge_s - start >= m.p.weak_branch_m:
             self.ways.add(way)
         return True
-
-    def skewed(self, m: "Mission", history: list) -> bool:
-        """Whether a side branch crossed the array askew: where its outermost sensor
-        and that one's neighbour (both off the line followed) began to read it lie along
-        the travel as a tape square to the line would put them (both at once, or the
-        tangent of the robot's turn off the line's held direction times their spacing
-        apart) within ``SKEW`` times their spacing (20 degrees; with both sides read,
-        their two slopes against each other: a line across has one, whatever the
-        heading), in the mask's changes since 3 cm before the crossing began. Each
-        sensor's first dark reading after a light one counts, not one whose stretch
-        outlasted a tape met 30 degrees off square; none where the line followed lay
-        under the inner one before the crossing."""
-        n = m.g.sensor_count
-        lat = m.g.lateral_offsets_m()
-        held = m.axis.held_rad
-        slopes: list = []
-        tans: list = []
-        for a, b in ((0, 1), (n - 1, n - 2)):
-            if b < 0 or b >= n:
-                continue
-            starts = []
-            turned = 0.0
-            for i in (a, b):
-                on = None
-                light = False  # seen light first (a stretch begun before tells nothing)
-                for row in history:
-                    if row[0] < self.begin_s - 0.03:
-                        continue
-                    if row[0] < self.begin_s - 0.005 and row[1] >> b & 1:
-                        break  # the line followed drifted under the inner one: no reading
-                    if row[1] >> i & 1:
-                        if on is None and light:
-                            on = row[0]
-                            turned += 0.5 * (row[2] - held)
-                    elif on is not None:
-                        if row[0] - on > 2.0 * m.p.line_width_m:
-                            on = None  # the line followed itself, drifted under it
-                        break
-                    else:
-                        light = True
-                starts.append(on)
-            if starts[0] is not None and starts[1] is not None:
-                slopes.append((starts[0] - starts[1]) / (lat[a] - lat[b]))
-                tans.append(math.tan(turned))
-        if len(slopes) == 2:
-            return abs(slopes[0] - slopes[1]) > SKEW
-        # One side: against the heading held, which a bend before the junction biases.
-        return bool(slopes) and abs(slopes[0] - tans[0]) > SKEW_ONE_SIDE
 
     def axle_side_m(self, m) -> float:
         """The axle's offset from the line now (left positive): before the junction,

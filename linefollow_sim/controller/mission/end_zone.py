@@ -61,13 +61,15 @@ class EndZonePhase(Phase):
         a pass-through point with a way straight on. Then decide (None: still crossing)."""
         past = s - self.edge_s - m.p.end_zone_size_m
         angled = m.p.angled_ways
-        if (
-            past >= PROBE_FROM_M
-            and mask
-            and mask != m.all_sensors
-            and (not angled or self.narrow(m, mask))
-        ):
-            self.line_on = True
+        if past >= PROBE_FROM_M and mask and mask != m.all_sensors:
+            if angled:
+                # (Imported here: off the heap of a run on right angles.)
+                from linefollow_sim.controller.mission.skew import narrow
+
+                if narrow(m, mask):
+                    self.line_on = True
+            else:
+                self.line_on = True
         if past < PROBE_TO_M:
             return m.hold_axis()
         self.probing = False
@@ -85,16 +87,6 @@ class EndZonePhase(Phase):
             m.go("follow")
             return m.following.step(m, t, s, mask, offset)
         return None
-
-    def narrow(self, m: "Mission", mask: int) -> bool:
-        """Whether the dark sensors span no more than a line (1.5 line widths): a zone met
-        at an angle still lies under much of the array past its nominal size."""
-        lat = m.g.lateral_offsets_m()
-        lo, hi = 1.0, -1.0
-        for i in range(len(lat)):
-            if mask >> i & 1:
-                lo, hi = min(lo, lat[i]), max(hi, lat[i])
-        return hi - lo <= 1.5 * m.p.line_width_m
 
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if self.probing:

@@ -1,0 +1,75 @@
+"""The right-angle phases' tests of a junction at other angles (``angled_ways`` only):
+whether a crossing's side branch crossed the array askew (:func:`skewed`, the crossing's)
+and whether what lies past an end zone is as narrow as a line (:func:`narrow`, the end
+zone's). Imported where first needed, with :mod:`~linefollow_sim.controller.mission.angled`:
+off the heap of a run on right angles.
+"""
+
+import math
+
+TYPE_CHECKING = False  # (typing's, which MicroPython lacks: True for mypy only)
+if TYPE_CHECKING:
+    from linefollow_sim.controller.mission.mission import Mission
+
+SKEW = 0.36  # tan 20 degrees: a branch this far off square is read by angle
+SKEW_ONE_SIDE = 0.7  # tan 35 degrees: the same from one side's stretches alone
+
+
+def skewed(m: "Mission", begin_s: float, history: list) -> bool:
+    """Whether a side branch crossed the array askew: where its outermost sensor
+    and that one's neighbour (both off the line followed) began to read it lie along
+    the travel as a tape square to the line would put them (both at once, or the
+    tangent of the robot's turn off the line's held direction times their spacing
+    apart) within ``SKEW`` times their spacing (20 degrees; with both sides read,
+    their two slopes against each other: a line across has one, whatever the
+    heading), in the mask's changes since 3 cm before the crossing began. Each
+    sensor's first dark reading after a light one counts, not one whose stretch
+    outlasted a tape met 30 degrees off square; none where the line followed lay
+    under the inner one before the crossing."""
+    n = m.g.sensor_count
+    lat = m.g.lateral_offsets_m()
+    held = m.axis.held_rad
+    slopes: list = []
+    tans: list = []
+    for a, b in ((0, 1), (n - 1, n - 2)):
+        if b < 0 or b >= n:
+            continue
+        starts = []
+        turned = 0.0
+        for i in (a, b):
+            on = None
+            light = False  # seen light first (a stretch begun before tells nothing)
+            for row in history:
+                if row[0] < begin_s - 0.03:
+                    continue
+                if row[0] < begin_s - 0.005 and row[1] >> b & 1:
+                    break  # the line followed drifted under the inner one: no reading
+                if row[1] >> i & 1:
+                    if on is None and light:
+                        on = row[0]
+                        turned += 0.5 * (row[2] - held)
+                elif on is not None:
+                    if row[0] - on > 2.0 * m.p.line_width_m:
+                        on = None  # the line followed itself, drifted under it
+                    break
+                else:
+                    light = True
+            starts.append(on)
+        if starts[0] is not None and starts[1] is not None:
+            slopes.append((starts[0] - starts[1]) / (lat[a] - lat[b]))
+            tans.append(math.tan(turned))
+    if len(slopes) == 2:
+        return abs(slopes[0] - slopes[1]) > SKEW
+    # One side: against the heading held, which a bend before the junction biases.
+    return bool(slopes) and abs(slopes[0] - tans[0]) > SKEW_ONE_SIDE
+
+
+def narrow(m: "Mission", mask: int) -> bool:
+    """Whether the dark sensors span no more than a line (1.5 line widths): a zone met
+    at an angle still lies under much of the array past its nominal size."""
+    lat = m.g.lateral_offsets_m()
+    lo, hi = 1.0, -1.0
+    for i in range(len(lat)):
+        if mask >> i & 1:
+            lo, hi = min(lo, lat[i]), max(hi, lat[i])
+    return hi - lo <= 1.5 * m.p.line_width_m
