@@ -7,6 +7,11 @@ import math
 
 from linefollow_sim.controller.window import RecentRows, RecentWindow
 
+# The line's curve, read over following between junctions (LineAxis.hold): blocks this
+# long, the last three of them turning one way by more than this in all.
+BLOCK_M = 0.05
+CURVE_TURN_RAD = 0.2618  # 15 degrees
+
 
 def ramp(current: float, target: float, step: float) -> float:
     """Move ``current`` towards ``target``: at once towards zero, by ``step`` away from it."""
@@ -88,6 +93,18 @@ class LineAxis:
     distance are left out: as the array nears a junction (or a tape's end) its outer
     sensors already see the other tape (a 2 mm footprint), which pulls the line's position
     over by a centimetre and would tilt the estimate by several degrees.
+
+    On a curve the window's mean lags the line's direction where the window ends by the
+    curvature times the distance from the window's centre to there: on a 24 cm radius
+    (``paper_fig2_curved.toml``'s) about 14 degrees, and every follower met the junction at
+    the curve's end 17 to 20 degrees off, the held direction steering the robot off the line
+    ahead. The held direction (:meth:`hold`) adds that lag back where the line is seen to
+    curve: the same estimate over each ``BLOCK_M`` (5 cm) of following since the last
+    junction, the last three of them turning one way, step by step, by more than
+    ``CURVE_TURN_RAD`` (15 degrees) in all, which is beyond what the followers' swing gives
+    on a straight line (their blocks' spread there stays under 11 degrees on every bundled
+    maze, 16 seeds, default and harsh settings). The curvature is that turn over the
+    distance between the first and the last block's centres.
     """
 
     SKIP_M = 0.01
@@ -98,12 +115,31 @@ class LineAxis:
         # (distance m, rotation rad, line offset m, odometry x m, y m)
         self._samples = RecentRows(samples, 5)
         self.held_rad = 0.0
+        # The line's direction over each BLOCK_M of following since the last junction (the
+        # window's formula: the area under the rotation, plus offset + L rotation, from
+        # where the block began to where it ended, over its length), the last four.
+        self._blocks: list = []
+        self._area = self._s = self._psi = self._mark_v = 0.0
+        self._mark_s = -1.0  # where the present block began (-1: none yet)
 
     def add(self, s_m: float, rotation_rad: float, offset_m: float, x_m: float, y_m: float) -> None:
         self._samples.append((s_m, rotation_rad, offset_m, x_m, y_m))
+        self._area += 0.5 * (self._psi + rotation_rad) * (s_m - self._s)
+        self._s, self._psi = s_m, rotation_rad
+        span = s_m - self._mark_s
+        if span >= BLOCK_M:
+            v = self._area + offset_m + self.sensor_offset_m * rotation_rad
+            if self._mark_s >= 0.0:
+                blocks = self._blocks
+                blocks.append((v - self._mark_v) / span)
+                if len(blocks) > 4:
+                    blocks.pop(0)
+            self._mark_s, self._mark_v = s_m, v
 
     def clear(self) -> None:
         self._samples.clear()
+        self._blocks = []
+        self._mark_s = -1.0
 
     def mean(self, s_m: float, fallback_rad: float) -> float:
         """The line's direction over the last ``window_m`` before ``s_m`` (``fallback_rad``
@@ -171,5 +207,19 @@ class LineAxis:
         return side - (x_m - x0) * math.sin(heading) + (y_m - y0) * math.cos(heading)
 
     def hold(self, s_m: float, fallback_rad: float) -> None:
-        """From here on hold the line's present direction."""
-        self.held_rad = self.mean(s_m, fallback_rad)
+        """From here on hold the line's present direction: the window's mean, plus, on a
+        curve, the line's turn from the window's centre to ``s_m`` (the last three
+        blocks' turn over the 2 ``BLOCK_M`` between their centres). The blocks start
+        again: the stretch of line they measure ends here."""
+        held = self.mean(s_m, fallback_rad)
+        b = self._blocks
+        # Not a block that reaches into what the junction's tape pulls.
+        k = len(b) - 1 if self._mark_s > s_m - self.SKIP_M else len(b)
+        if k >= 3:
+            turn = b[k - 1] - b[k - 3]
+            step1, step2 = b[k - 2] - b[k - 3], b[k - 1] - b[k - 2]
+            if abs(turn) > CURVE_TURN_RAD and step1 * turn > 0.0 and step2 * turn > 0.0:
+                held += turn * (self.SKIP_M + 0.5 * self.window_m) / (2 * BLOCK_M)
+        self.held_rad = held
+        self._blocks = []
+        self._mark_s = -1.0
