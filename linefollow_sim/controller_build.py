@@ -5,9 +5,10 @@ work (setup.py; as the tick core, optional: without them the package installs an
 the source). The source is the reference and stays plain Python for MicroPython; both
 builds give bit-identical reports (tests/test_controller_build.py).
 
-The plain source runs instead where ``LFS_PURE_CONTROLLER=1``, and where a module's
+The plain source runs instead where ``LFS_PURE_CONTROLLER=1``, and where any module's
 source is newer than its compiled build (an editable install edited since it was built:
-the edit runs, not the stale build; reinstall to compile it again).
+the edit runs, not the stale build, and every compiled module runs from its source with
+it; reinstall to compile them again).
 ``linefollow-sim --version`` and the report's ``generator`` say which ran.
 """
 
@@ -77,16 +78,24 @@ def _stale(name: str) -> bool:
 
 
 class _SourceFirst:
-    """Loads a compiled module's ``.py`` instead of its build, where asked or stale (a
-    meta path finder: ``find_spec`` is all the import system asks of one; its abstract
-    base, importlib.abc, imports importlib.resources: 44 M instructions at every start)."""
+    """Loads every compiled module's ``.py`` instead of its build where asked, or where
+    any one of them is stale: the builds call each other's compiled code directly, not
+    through the import system, so a stale one's source loaded alone would not run where a
+    compiled caller uses it (a meta path finder: ``find_spec`` is all the import system
+    asks of one; its abstract base, importlib.abc, imports importlib.resources: 44 M
+    instructions at every start)."""
+
+    def __init__(self) -> None:
+        self._source: bool | None = None  # decided at the first compiled module's import
 
     def find_spec(
         self, fullname: str, path: Sequence[str] | None, target: ModuleType | None = None
     ) -> ModuleSpec | None:
         if fullname not in COMPILED_MODULES:
             return None
-        if os.environ.get(PURE_ENV) != "1" and not _stale(fullname):
+        if self._source is None:
+            self._source = os.environ.get(PURE_ENV) == "1" or bool(stale_modules())
+        if not self._source:
             return None  # the normal search: the build where there is one
         return importlib.util.spec_from_file_location(fullname, _source(fullname))
 

@@ -105,6 +105,29 @@ def test_a_source_newer_than_its_build_runs_instead(tmp_path: Path, monkeypatch)
     assert controller_build._SourceFirst().find_spec(name, None) is None
 
 
+def test_one_stale_module_makes_every_compiled_module_run_its_source(
+    tmp_path: Path,
+    monkeypatch,  # noqa: ANN001
+) -> None:
+    # The builds call each other's compiled code directly: an edited module's source
+    # loaded alone would not run where a compiled caller uses it.
+    stale, other = COMPILED_MODULES[0], COMPILED_MODULES[-1]
+    for name in (stale, other):
+        src = tmp_path.joinpath(*name.split(".")).with_suffix(".py")
+        src.parent.mkdir(parents=True, exist_ok=True)
+        src.write_text("")
+        built = src.with_suffix(controller_build.importlib.machinery.EXTENSION_SUFFIXES[0])
+        built.write_bytes(b"")
+        if name == stale:
+            os.utime(built, (1_000_000, 1_000_000))
+    monkeypatch.setattr(controller_build, "_ROOT", tmp_path)
+    monkeypatch.delenv(PURE_ENV, raising=False)
+    assert controller_build.stale_modules() == [stale]
+    finder = controller_build._SourceFirst()
+    spec = finder.find_spec(other, None)
+    assert spec is not None and spec.origin == str(controller_build._source(other))
+
+
 # Class attributes the controller reads through its instances only (self.SKIP_M, a
 # phase's name): in the build an instance default, unreadable through the class. Any
 # other must read the same.
