@@ -34,7 +34,7 @@ def _side_m(nav: m.MappingNavigator, at: m.Arrival) -> float:
     frame = nav._frame_at(at.travelled_m - 0.5 * at.segment_m, nav._quarters * m.QUARTER)
     chord = math.sqrt(at.seg_dx_m**2 + at.seg_dy_m**2)
     angle = math.atan2(at.seg_dy_m, at.seg_dx_m) - frame
-    ux, uy = m.UNIT[nav.direction]
+    ux, uy = m.unit(nav.direction)
     return abs(ux * chord * math.sin(angle) - uy * chord * math.cos(angle))
 
 
@@ -80,7 +80,10 @@ def main() -> None:
                 for seed in range(args.seeds):
                     params = MissionParams(follower=follower)
                     spec = RunSpec(maze, robot=robot, firmware=FirmwareSpec("builtin", params))
-                    build_report(simulate(dc.replace(spec, seed=seed)))
+                    result = simulate(dc.replace(spec, seed=seed))
+                    build_report(result)
+                    if result.status == "firmware_error":  # the watch itself broke
+                        raise SystemExit(f"{path.name} {follower} {seed}: {result.error}")
                     runs += 1
         side, at = stats.get("tested", (0.0, 0.0))
         far, far_at = stats.get("untested", (0.0, 0.0))
