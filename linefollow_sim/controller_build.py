@@ -86,16 +86,16 @@ class _SourceFirst:
     instructions at every start)."""
 
     def __init__(self) -> None:
-        self._source: bool | None = None  # decided at the first compiled module's import
+        self._stale: bool | None = None  # found at the first compiled module's import
 
     def find_spec(
         self, fullname: str, path: Sequence[str] | None, target: ModuleType | None = None
     ) -> ModuleSpec | None:
         if fullname not in COMPILED_MODULES:
             return None
-        if self._source is None:
-            self._source = os.environ.get(PURE_ENV) == "1" or bool(stale_modules())
-        if not self._source:
+        if self._stale is None:
+            self._stale = bool(stale_modules())
+        if os.environ.get(PURE_ENV) != "1" and not self._stale:
             return None  # the normal search: the build where there is one
         return importlib.util.spec_from_file_location(fullname, _source(fullname))
 

@@ -54,6 +54,7 @@ package(
         "controller/mission/phase.py",
         "controller/mission/race.py",
         "controller/mission/race_profile.py",
+        "controller/mission/skew.py",
         "controller/mission/stop_box.py",
         "controller/mission/stub_back_out.py",
         "controller/mission/turning.py",
