@@ -1,7 +1,15 @@
 """A fixed-size window over the most recent values (MicroPython's deque has no clear()
 or maxlen keyword, so the firmware keeps its own)."""
 
+import sys
 from array import array
+
+# Where RecentRows keeps its values: MicroPython in an array of doubles (8 bytes a value,
+# where a list holds a heap block per float), CPython in a list of the appended floats
+# themselves, written without converting anything (an array's or a memoryview's item
+# assignment boxes its index and converts its float: the compiled build's largest cost a
+# tick, docs/performance.md). The values read back are the same floats either way.
+_PACKED = sys.implementation.name == "micropython"
 
 
 class RecentWindow:
@@ -44,10 +52,10 @@ class RecentWindow:
 
 
 class RecentRows:
-    """The last ``size`` rows of ``width`` floats, oldest first, kept in one flat array of
-    doubles: in MicroPython a tuple of boxed floats costs about 100 bytes a row, here it is
-    8 bytes a value (the firmware's largest fixed cost on a 190 kB heap). Rows come back as
-    tuples of the same floats.
+    """The last ``size`` rows of ``width`` floats, oldest first, kept in one flat sequence:
+    on MicroPython an array of doubles (a tuple of boxed floats costs about 100 bytes a
+    row, the array 8 bytes a value: the firmware's largest fixed cost on a 190 kB heap),
+    on CPython a list (see ``_PACKED``). Rows come back as tuples of the same floats.
 
     The hot paths read values in place, without a tuple or a list per row: the ``i``-th
     oldest row's value ``k`` is ``rows.values[rows.offset(i) + k]``. A list of the rows made
@@ -55,26 +63,25 @@ class RecentRows:
     robot's heap until no 2 kB block was left.
     """
 
-    __slots__ = ("_data", "_view", "_size", "_width", "_count", "_next")
+    __slots__ = ("_data", "_size", "_width", "_count", "_next")
 
     def __init__(self, size: int, width: int) -> None:
         if size < 1 or width < 1:
             raise ValueError("a window holds at least one row of one value")
         self._size = size
         self._width = width
-        self._data = array("d", [0.0] * (size * width))
-        # Written through a view: an array's item assignment parses its float as a
-        # function's argument (CPython's PyArg_Parse), a view's converts it directly.
-        self._view = memoryview(self._data)
+        self._data: list = [0.0] * (size * width)
+        if _PACKED:
+            self._data = array("d", self._data)  # type: ignore[assignment]
         self._count = 0
         self._next = 0  # the row the next append writes
 
     def append(self, row: tuple) -> None:
         w = self._width
         base = self._next * w
-        view = self._view
+        data = self._data
         for k in range(w):
-            view[base + k] = row[k]
+            data[base + k] = row[k]
         self._next = (self._next + 1) % self._size
         if self._count < self._size:
             self._count += 1
@@ -87,8 +94,9 @@ class RecentRows:
         return self._count
 
     @property
-    def values(self) -> array:
-        """The flat array the rows live in (read it at :meth:`offset`; do not resize)."""
+    def values(self) -> list:
+        """The flat list (on MicroPython: array) the rows live in (read it at
+        :meth:`offset`; do not resize)."""
         return self._data
 
     def offset(self, i: int) -> int:
@@ -96,17 +104,9 @@ class RecentRows:
         :attr:`values`."""
         return (self._next - self._count + i) % self._size * self._width
 
-    def _row(self, i: int) -> tuple:
-        """The ``i``-th row, oldest first."""
-        j = self.offset(i)
-        return tuple(self._data[j : j + self._width])
-
-    def oldest(self) -> tuple:
-        return self._row(0)
-
-    def newest(self) -> tuple:
-        return self._row(self._count - 1)
-
     def __iter__(self):
+        """The rows as tuples, oldest first (the hot paths read :attr:`values` in place)."""
+        w = self._width
         for i in range(self._count):
-            yield self._row(i)
+            j = self.offset(i)
+            yield tuple(self._data[j : j + w])
