@@ -24,15 +24,24 @@ reading is taken as ``adc_max x (1 - (adc_max / 8) / t)`` first (``linear``): li
 0..1000 as it does an ADC's counts, and half a footprint over the tape reads about 500.
 """
 
+TYPE_CHECKING = False  # (typing's, which MicroPython lacks: True for mypy only)
+if TYPE_CHECKING:
+    from typing import Final
+
 DARK = "dark"  # the line reads darker than the floor (black tape on a white board)
 LIGHT = "light"  # the line reads brighter (a white line on a black board)
 
-_TAPS = 4  # moving-average length for the floor and tape levels
-_STEP_CAP = 100  # a tick's change larger than this is the sensor crossing an edge
+# (Final: the compiled build reads them as constants, not from the module's dictionary.)
+_TAPS: "Final" = 4  # moving-average length for the floor and tape levels
+_STEP_CAP: "Final" = 100  # a tick's change larger than this is the sensor crossing an edge
 
 
 class SensorCalibration:
-    """Running floor/tape levels and noise per sensor; the mapping to calibrated 0..1000."""
+    """Running floor/tape levels and noise per sensor; the mapping to calibrated 0..1000.
+
+    (The readings and sums are typed float: the compiled build adds them as doubles, where
+    it added boxed numbers. An ADC's counts are small ints, exact as doubles, so its sums
+    and levels are the values the source's int arithmetic gives, bit for bit.)"""
 
     def __init__(self, count: int, rc: bool = False, adc_max: int = 1023) -> None:
         self.count = count
@@ -41,8 +50,8 @@ class SensorCalibration:
         self._rc_k = adc_max * adc_max / 8.0
         self.minimum: list = [1 << 30] * count
         self.maximum: list = [-1] * count
-        self._recent: list = []  # the last _TAPS raw frames
-        self._last: tuple | None = None
+        # The last _TAPS frames' readings, frame f's sensor i at (f % _TAPS) * count + i.
+        self._taps: list = [0] * (_TAPS * count)
         self._step_sum: list = [0] * count  # (ints, or floats from an RC sensor)
         self._steps = 0
         self._scale: list | None = None
@@ -64,35 +73,43 @@ class SensorCalibration:
         """Widen the levels with one frame of raw readings."""
         if self.rc:
             raw = self.linear(raw)
-        recent = self._recent
-        recent.append(raw)
-        if len(recent) > _TAPS:
-            recent.pop(0)
-        last = self._last
-        if last is not None:
-            sums = self._step_sum
-            for i in range(self.count):
-                d = raw[i] - last[i]
+        count = self.count
+        taps = self._taps
+        frames = self._frames
+        at = frames % _TAPS * count  # this frame's place among the last frames
+        last = (frames + _TAPS - 1) % _TAPS * count  # the frame before's
+        steps, sums = self._step_sum, self._sum
+        for i in range(count):
+            x: float = raw[i]
+            if frames:
+                before: float = taps[last + i]
+                d = x - before
                 if d < 0:
                     d = -d
-                sums[i] += d if d < _STEP_CAP else _STEP_CAP
+                step: float = steps[i]
+                steps[i] = step + (d if d < _STEP_CAP else _STEP_CAP)
+            total: float = sums[i]
+            sums[i] = total + x
+            taps[at + i] = x
+        if frames:
             self._steps += 1
-        self._last = raw
-        sums = self._sum
-        for i in range(self.count):
-            sums[i] += raw[i]
-        self._frames += 1
-        if len(recent) < _TAPS:
+        frames += 1
+        self._frames = frames
+        if frames < _TAPS:
             return
+        oldest = frames % _TAPS  # the last _TAPS frames summed oldest first, as they came
         lo, hi = self.minimum, self.maximum
-        for i in range(self.count):
-            total: int | float = 0  # counts, or an RC sensor's linearised floats
-            for frame in recent:
-                total += frame[i]
+        for i in range(count):
+            total = taps[oldest * count + i]
+            for k in range(1, _TAPS):
+                tap: float = taps[(oldest + k) % _TAPS * count + i]
+                total += tap
             v = total / _TAPS
-            if v < lo[i]:
+            lo_i: float = lo[i]
+            if v < lo_i:
                 lo[i] = v
-            if v > hi[i]:
+            hi_i: float = hi[i]
+            if v > hi_i:
                 hi[i] = v
         self._scale = None
 
