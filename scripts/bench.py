@@ -21,7 +21,10 @@
   ticks 500-2500): the whole tick with the built-in firmware; the loop's glue and the
   tick core (the same run's recorded commands replayed by a firmware that does nothing
   else, so the world moves the same); the firmware's step (the built-in firmware stepped
-  over the same recorded frames, once against twice).
+  over the same recorded frames, once against twice); and the whole run's tick with the
+  built-in firmware (a run to its end less a 0.01 s run, over the ticks between: the
+  calibration sweep, junctions and the fast run included, where ticks 500-2500 hold the
+  sweep's last 0.6 s and then following).
 - ``breakdown``: the tick's parts (valgrind's callgrind over the compiled loop, paper_fig2
   with the compiled tick core, ticks 500-2500 as ``glue``: a 5 s run less a 1 s one), each
   part's instructions per tick with what it calls; skipped without valgrind's
@@ -407,7 +410,8 @@ def _valgrind_count(argv: list[str]) -> tuple[int, int]:
 
 def bench_glue() -> None:
     """A tick's instructions split: firmware step, the loop's glue with the tick core."""
-    print("== where a tick goes (valgrind, compiled tick core, paper_fig2.toml, 1 s to 5 s) ==")
+    print("== where a tick goes (valgrind, compiled tick core, paper_fig2.toml, 1 s to 5 s;")
+    print("   the whole run: to its end, less its first 0.01 s) ==")
     if shutil.which("valgrind") is None:
         print("valgrind not found (apt-get install valgrind): skipped")
         return
@@ -419,6 +423,9 @@ def bench_glue() -> None:
             ("whole tick, built-in firmware", [("loop", "1"), ("loop", "5")]),
             ("glue + tick core (replayed commands)", [("replay", "1"), ("replay", "5")]),
             ("the firmware's step", [("step1", "5"), ("step2", "5")]),
+            # The whole run, its calibration sweep, junctions and fast run included: a run
+            # to its end less a run of 0.01 s, 5 ticks (start-up and the end's work cancel).
+            ("whole run, built-in firmware", [("loop", "0.01"), ("loop", "1800")]),
         ):
             counts = []
             for mode, sim_s in args:
