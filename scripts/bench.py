@@ -131,6 +131,15 @@ with open(path, "rb") as f:
     ticks = pickle.load(f)
 floor = rasterise(maze)
 n = round(sim_s * 500)
+if mode == "sweep":  # the tick the calibration sweep ends at (its phase left)
+    from linefollow_sim.controller.contract import Frame as F
+    fw = open_link(spec.firmware, spec.firmware_geometry(), 0.002).fw
+    for k, t in enumerate(ticks):
+        fw.step(F(t[0], tuple(t[1]), t[2], t[3], t[4]))
+        if fw.phase != "calibrate":
+            break
+    print("SWEEP", k + 1)
+    raise SystemExit
 if mode == "replay":
     commands = iter([Command(float(t[5]), float(t[6])) for t in ticks])
     class Replayer:
@@ -435,6 +444,13 @@ def bench_glue() -> None:
                     counts.append(_valgrind_count(["-c", _GLUE_CHILD, mode, maze, sim_s, rec]))
             (i1, t1), (i2, t2) = counts
             print(f"{what:<40} {(i2 - i1) / (t2 - t1):>10,.0f} instructions per tick", flush=True)
+        sweep = subprocess.run(
+            [sys.executable, "-c", _GLUE_CHILD, "sweep", maze, "5", rec],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.split()[-1]
+        print(f"the whole run {t2:,} ticks; the calibration sweep its first {int(sweep):,}")
 
 
 # For `breakdown`: (label, the compiled function whose inclusive count it is). Indented
