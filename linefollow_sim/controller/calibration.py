@@ -87,7 +87,8 @@ class SensorCalibration:
                 if d < 0:
                     d = -d
                 step: float = steps[i]
-                steps[i] = step + (d if d < _STEP_CAP else _STEP_CAP)
+                # (Each branch a float sum: a float-or-int operand is added boxed.)
+                steps[i] = step + d if d < _STEP_CAP else step + _STEP_CAP
             total: float = sums[i]
             sums[i] = total + x
             taps[at + i] = x
