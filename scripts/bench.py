@@ -21,7 +21,10 @@
   ticks 500-2500): the whole tick with the built-in firmware; the loop's glue and the
   tick core (the same run's recorded commands replayed by a firmware that does nothing
   else, so the world moves the same); the firmware's step (the built-in firmware stepped
-  over the same recorded frames, once against twice).
+  over the same recorded frames, once against twice); and the whole run's tick with the
+  built-in firmware (a run to its end less a 0.01 s run, over the ticks between: the
+  calibration sweep, junctions and the fast run included, where ticks 500-2500 hold the
+  sweep's last 0.6 s and then following).
 - ``breakdown``: the tick's parts (valgrind's callgrind over the compiled loop, paper_fig2
   with the compiled tick core, ticks 500-2500 as ``glue``: a 5 s run less a 1 s one), each
   part's instructions per tick with what it calls; skipped without valgrind's
@@ -128,6 +131,15 @@ with open(path, "rb") as f:
     ticks = pickle.load(f)
 floor = rasterise(maze)
 n = round(sim_s * 500)
+if mode == "sweep":  # the tick the calibration sweep ends at (its phase left)
+    from linefollow_sim.controller.contract import Frame as F
+    fw = open_link(spec.firmware, spec.firmware_geometry(), 0.002).fw
+    for k, t in enumerate(ticks):
+        fw.step(F(t[0], tuple(t[1]), t[2], t[3], t[4]))
+        if fw.phase != "calibrate":
+            break
+    print("SWEEP", k + 1)
+    raise SystemExit
 if mode == "replay":
     commands = iter([Command(float(t[5]), float(t[6])) for t in ticks])
     class Replayer:
@@ -407,7 +419,8 @@ def _valgrind_count(argv: list[str]) -> tuple[int, int]:
 
 def bench_glue() -> None:
     """A tick's instructions split: firmware step, the loop's glue with the tick core."""
-    print("== where a tick goes (valgrind, compiled tick core, paper_fig2.toml, 1 s to 5 s) ==")
+    print("== where a tick goes (valgrind, compiled tick core, paper_fig2.toml, 1 s to 5 s;")
+    print("   the whole run: to its end, less its first 0.01 s) ==")
     if shutil.which("valgrind") is None:
         print("valgrind not found (apt-get install valgrind): skipped")
         return
@@ -419,6 +432,9 @@ def bench_glue() -> None:
             ("whole tick, built-in firmware", [("loop", "1"), ("loop", "5")]),
             ("glue + tick core (replayed commands)", [("replay", "1"), ("replay", "5")]),
             ("the firmware's step", [("step1", "5"), ("step2", "5")]),
+            # The whole run, its calibration sweep, junctions and fast run included: a run
+            # to its end less a run of 0.01 s, 5 ticks (start-up and the end's work cancel).
+            ("whole run, built-in firmware", [("loop", "0.01"), ("loop", "1800")]),
         ):
             counts = []
             for mode, sim_s in args:
@@ -428,6 +444,13 @@ def bench_glue() -> None:
                     counts.append(_valgrind_count(["-c", _GLUE_CHILD, mode, maze, sim_s, rec]))
             (i1, t1), (i2, t2) = counts
             print(f"{what:<40} {(i2 - i1) / (t2 - t1):>10,.0f} instructions per tick", flush=True)
+        sweep = subprocess.run(
+            [sys.executable, "-c", _GLUE_CHILD, "sweep", maze, "5", rec],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.split()[-1]
+        print(f"the whole run {t2:,} ticks; the calibration sweep its first {int(sweep):,}")
 
 
 # For `breakdown`: (label, the compiled function whose inclusive count it is). Indented
