@@ -67,11 +67,23 @@ def test_each_way_s_angle_and_the_centre_are_read(ways, side_cm):
         assert reading.centre_m == 0.09  # nothing to the side: the first guess stands
 
 
-def test_two_ways_45_degrees_apart_on_one_side_merge_where_the_array_is_near():
-    """At 45 and 90 degrees to the left their tapes overlap under the inner sensors: the
-    steeper way is misread (a limit of one row of sensors, said in docs/mapping.md)."""
-    got = [math.degrees(a) for a in _cross([0, 45, 90]).ways(0.10)]
-    assert len(got) == 3 and abs(got[2] - 90) > 5
+@pytest.mark.parametrize("ways", [[0, 45, 90], [51, 90], [56, 90], [-90, -51], [47, 90]])
+@pytest.mark.parametrize("side_cm", [-0.4, 0.0, 0.4])
+def test_two_ways_35_to_55_degrees_apart_on_one_side_are_two(ways, side_cm):
+    """Their tapes overlap under the inner sensors, one stretch spanning both: its starts
+    follow the earlier tape, its ends the later one (a tape's edges run parallel to its
+    centre line), so the overlap is read as the two ways, each to 4 degrees."""
+    got = [math.degrees(a) for a in _cross(ways, side_cm / 100).ways(0.10, side_cm / 100)]
+    assert len(got) == len(ways)
+    for want, angle in zip(sorted(ways), got):
+        assert angle == pytest.approx(want, abs=4.0)
+
+
+def test_a_chain_of_one_tape_is_not_split():
+    """One way's stretches: their starts and ends lie on parallel lines (no split)."""
+    reading = _cross([45])
+    chains = reading._chains(True, 0.0)
+    assert [reading._two_ways(c, [], 0.0) for c in chains if len(c) > 1] == [None]
 
 
 def test_the_ways_of_an_angled_maze_under_the_simulated_array():

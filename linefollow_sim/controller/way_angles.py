@@ -45,6 +45,7 @@ class WayReading:
         # its closed stretches
         self.started: list[float | None] = [None] * len(lateral_m)
         self.middles: list[list[float]] = [[] for _ in lateral_m]
+        self.spans: list[list[tuple[float, float]]] = [[] for _ in lateral_m]  # (began, ended)
         self.last_mask = 0
         self.centre_m = 0.0  # J's along position, once :meth:`ways` has fitted it
 
@@ -57,6 +58,7 @@ class WayReading:
                 self.started[i] = along_m
             elif not dark and began is not None:
                 self.middles[i].append(0.5 * (began + along_m))
+                self.spans[i].append((began, along_m))
                 self.started[i] = None
         self.last_mask = mask
 
@@ -67,14 +69,24 @@ class WayReading:
         line arrived on (the crossing's side offset), which moves every sensor's lateral."""
         fits: list[tuple[bool, float, float, int]] = []
         for left in (False, True):
-            for chain in self._chains(left, side_m):
+            chains = self._chains(left, side_m)
+            lone = [c[0] for c in chains if len(c) == 1]
+            for chain in chains:
                 fit = _line(chain)
-                if fit is not None:
+                if fit is None:
+                    continue
+                two = self._two_ways(chain, lone, side_m)
+                if two is None:
                     fits.append((left, fit[0], fit[1], len(chain)))
+                else:
+                    fits.extend((left, a, b, 0) for a, b in two)
         out: list[float] = []
         num = den = 0.0
         for left, a, b, n in fits:
-            out.append(math.atan2(1.0, b) if left else math.atan2(-1.0, -b))
+            angle = math.atan2(1.0, b) if left else math.atan2(-1.0, -b)
+            if n == 0 and any(abs(angle - o) < SPLIT_APART_RAD for o in out):
+                continue  # an edge line of a way another chain read
+            out.append(angle)
             num += n * a
             den += n
         self.centre_m = num / den if den > 0 else centre_m
@@ -82,6 +94,57 @@ class WayReading:
             out.append(0.0)
         out.sort()
         return out
+
+    def _two_ways(
+        self, chain: list[tuple[float, float]], lone: list[tuple[float, float]], side_m: float
+    ) -> list[tuple[float, float]] | None:
+        """Two ways on one side whose tapes overlap under the inner sensors (a 45-degree
+        way beside a right-angle one): there one dark stretch spans both, its middle on
+        neither. A tape's edges run parallel to its centre line (its width across a
+        sensor's row, w / sin phi, is the same on every sensor), so a chain of one way has
+        its stretches' starts and ends on two parallel lines. Where these lines' angles
+        differ by more than :data:`EDGE_SPLIT_RAD` the chain is two ways: the earlier
+        tape's (the starts: each sensor's earliest start, a lone stretch on that sensor
+        included) and the later's (the latest ends), each (a, b) as :func:`_line`'s
+        (the intercepts the edges', half a width off the centre); an edge line whose
+        points lie off it by more than :data:`EDGE_FIT_M` is not one tape's (the starts or
+        ends of two ways mixed) and is left out. None: one way."""
+        if len(chain) < 2:
+            return None
+        starts: list[tuple[float, float]] = []
+        ends: list[tuple[float, float]] = []
+        for y, x in chain:
+            i = self._sensor(y, side_m)
+            first, last = self._span(i, x)
+            for ly, lx in lone:
+                if ly == y:
+                    b, e = self._span(i, lx)
+                    first, last = min(first, b), max(last, e)
+            starts.append((y, first))
+            ends.append((y, last))
+        fs, fe = _line(starts), _line(ends)
+        if fs is None or fe is None:
+            return None
+        if abs(math.atan2(1.0, fs[1]) - math.atan2(1.0, fe[1])) <= EDGE_SPLIT_RAD:
+            return None
+        out = [f for f, pts in ((fs, starts), (fe, ends)) if _off_line(f, pts) <= EDGE_FIT_M]
+        return out or None
+
+    def _sensor(self, y: float, side_m: float) -> int:
+        """The sensor whose lateral (from the line arrived on) is ``y``."""
+        best, best_d = 0, 1.0
+        for i in range(len(self.lateral_m)):
+            d = abs(self.lateral_m[i] + side_m - y)
+            if d < best_d:
+                best, best_d = i, d
+        return best
+
+    def _span(self, i: int, middle: float) -> tuple[float, float]:
+        """Sensor ``i``'s dark stretch whose middle is ``middle``: (began, ended)."""
+        for b, e in self.spans[i]:
+            if abs(0.5 * (b + e) - middle) < 1e-9:
+                return b, e
+        return middle, middle
 
     def _straight(self) -> bool:
         """Tape under the middle sensors as the reading ends: a way straight on."""
@@ -117,6 +180,19 @@ class WayReading:
                 chains[best].append((y, x))
                 taken.append(best)
         return chains
+
+
+EDGE_SPLIT_RAD = math.radians(10.0)  # one tape's edge lines: parallel to a few degrees
+SPLIT_APART_RAD = math.radians(25.0)  # ways on one side at least 33.1 degrees apart
+EDGE_FIT_M = 0.003  # an edge's place on a row: a tick's travel plus the footprint's blur
+
+
+def _off_line(fit: tuple[float, float], points: list[tuple[float, float]]) -> float:
+    """The farthest of ``points`` (lateral, along) from along = a + b lateral (m)."""
+    worst = 0.0
+    for y, x in points:
+        worst = max(worst, abs(x - fit[0] - fit[1] * y))
+    return worst
 
 
 def _line(points: list[tuple[float, float]]) -> tuple[float, float] | None:
@@ -523,6 +599,25 @@ def leave_token(nav, n: int, direction: float) -> str:  # noqa: ANN001 - Mapping
     if token is None or direction in nav.driven[n]:
         return way_token(turn, nav._now)
     return token
+
+
+def no_way_on(nav) -> None:  # noqa: ANN001 - MappingNavigator
+    """The array on the point just met showed no tape straight on (``mission/skew.py``'s
+    ``at_centre``): the way on the map holds there, within :data:`COVER_TOLERANCE_RAD` of
+    the arrival's heading and not driven, is no way (a sharp corner's overlap read as one)
+    and is dropped."""
+    if len(nav.point) < 2:
+        return
+    n, prev = nav.point[-1], nav.point[-2]
+    back = nav.leaving.get((n, prev))
+    if n == prev or back is None:
+        return
+    on = opposite_value(back)
+    for w in sorted(nav.ways[n]):
+        if w not in nav.driven[n] and same_direction(w, on, COVER_TOLERANCE_RAD):
+            nav.ways[n].discard(w)
+            nav.type[n] -= 1
+            return
 
 
 def corner_overhang(nav, at) -> bool:  # noqa: ANN001 - MappingNavigator, Arrival

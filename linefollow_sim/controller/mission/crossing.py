@@ -169,6 +169,10 @@ class ToCentrePhase(Phase):
 
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if s >= self.centre_s - m.p.brake_lead_m:
+            if m.p.angled_ways and m.stage == EXPLORE:
+                from linefollow_sim.controller.mission.skew import at_centre
+
+                at_centre(m, mask)
             m.begin_turn(self.way)
             return STOP
         return m.hold_axis()

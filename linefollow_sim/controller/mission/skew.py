@@ -25,8 +25,10 @@ def skewed(m: "Mission", begin_s: float, history: list) -> bool:
     heading), in the mask's changes since 3 cm before the crossing began. Each
     sensor's first dark reading after a light one counts, not one whose stretch
     outlasted a tape met 30 degrees off square; none where the line followed lay
-    under the inner one before the crossing."""
+    under the inner one before the crossing (the inner dark, the outer not)."""
     n = m.g.sensor_count
+    if crossed_twice(m, begin_s, history, 0) or crossed_twice(m, begin_s, history, n - 1):
+        return True
     lat = m.g.lateral_offsets_m()
     held = m.axis.held_rad
     slopes: list = []
@@ -41,9 +43,13 @@ def skewed(m: "Mission", begin_s: float, history: list) -> bool:
             light = False  # seen light first (a stretch begun before tells nothing)
             for row in history:
                 if row[0] < begin_s - 0.03:
+                    light = not row[1] >> i & 1  # (a mask holds till it changes)
                     continue
-                if row[0] < begin_s - 0.005 and row[1] >> b & 1:
-                    break  # the line followed drifted under the inner one: no reading
+                if row[0] < begin_s - 0.005 and row[1] >> b & 1 and not row[1] >> a & 1:
+                    # The line followed drifted under the inner one (a tape reaching it
+                    # from inside: one reaching the outer first is a way leaving
+                    # backwards, 135 degrees): no reading.
+                    break
                 if row[1] >> i & 1:
                     if on is None and light:
                         on = row[0]
@@ -62,6 +68,58 @@ def skewed(m: "Mission", begin_s: float, history: list) -> bool:
         return abs(slopes[0] - slopes[1]) > SKEW
     # One side: against the heading held, which a bend before the junction biases.
     return bool(slopes) and abs(slopes[0] - tans[0]) > SKEW_ONE_SIDE
+
+
+TWICE_M = 0.002  # a dark or light stretch counts once it lasted this much travel
+
+
+def crossed_twice(m: "Mission", begin_s: float, history: list, i: int) -> bool:
+    """Whether sensor ``i`` (an outermost one) crossed two tapes since the crossing began:
+    dark, light, dark again, each for ``TWICE_M`` of travel. A tape square to the line
+    darkens each sensor once, for its width; two ways on one side (a 45-degree way beside
+    a right-angle one, 35-55 degrees apart) overlap under the inner sensors, which read
+    them as one, but part before the outermost: read on by angle."""
+    stretches = []  # (began, ended) of each dark stretch, m of travel
+    began = None
+    for row in history:
+        if row[0] < begin_s:
+            continue
+        dark = row[1] >> i & 1
+        if dark and began is None:
+            began = row[0]
+        elif not dark and began is not None:
+            stretches.append((began, row[0]))
+            began = None
+    if began is not None:
+        stretches.append((began, m.edge_s))
+    count = 0
+    last_end = -1.0
+    for b, e in stretches:
+        if e - b < TWICE_M:
+            continue  # a flicker
+        if count == 0 or b - last_end >= TWICE_M:
+            count += 1
+        last_end = e
+    return count >= 2
+
+
+def at_centre(m: "Mission", mask: int) -> None:
+    """On the junction centre, before turning: no tape within a line width of the middle
+    sensors means no way on, whatever the crossing read. The array stands a sensor offset
+    (4 cm) past the centre, where the line arrived on (its end half a width past the
+    centre) and a sharp corner's overlap with it (past a corner turning by 120 degrees or
+    more, 1-2 cm on under the middle sensors, read as a way on: docs/mapping.md) lie
+    behind it, and a way on lies under it. The map drops that way
+    (``way_angles.no_way_on``)."""
+    if m.g.sensor_x_m or not getattr(m.navigator, "angled", False):
+        return  # two rows of sensors, or no map of angled ways
+    lat = m.g.lateral_offsets_m()
+    for i in range(len(lat)):
+        if mask >> i & 1 and abs(lat[i]) <= m.p.line_width_m:
+            return
+    from linefollow_sim.controller.way_angles import no_way_on
+
+    no_way_on(m.navigator)
 
 
 def narrow(m: "Mission", mask: int) -> bool:
