@@ -78,7 +78,11 @@ def crossed_twice(m: "Mission", begin_s: float, history: list, i: int) -> bool:
     dark, light, dark again, each for ``TWICE_M`` of travel. A tape square to the line
     darkens each sensor once, for its width; two ways on one side (a 45-degree way beside
     a right-angle one, 35-55 degrees apart) overlap under the inner sensors, which read
-    them as one, but part before the outermost: read on by angle."""
+    them as one, but part before the outermost: read on by angle. Or one stretch longer
+    than two line widths: a tape crossed at phi off the row darkens a sensor for w / sin
+    phi, under 2 w for any way 30 degrees or more off straight on (a square one, w and
+    the footprint's blur): two tapes merged on it too (a 55-70 degree way beside a
+    right-angle one, 1-2 mm apart there, less than the blur)."""
     stretches = []  # (began, ended) of each dark stretch, m of travel
     began = None
     for row in history:
@@ -97,6 +101,8 @@ def crossed_twice(m: "Mission", begin_s: float, history: list, i: int) -> bool:
     for b, e in stretches:
         if e - b < TWICE_M:
             continue  # a flicker
+        if e - b > 2.0 * m.p.line_width_m:
+            return True  # longer than any one tape 30 degrees or more off straight on
         if count == 0 or b - last_end >= TWICE_M:
             count += 1
         last_end = e
