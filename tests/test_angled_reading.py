@@ -6,10 +6,15 @@ from __future__ import annotations
 import math
 from types import SimpleNamespace
 
+import pytest
+
 from linefollow_sim.controller.mapping import MappingNavigator
+from linefollow_sim.controller.mission.angled import AngledCrossingPhase
 from linefollow_sim.controller.mission.skew import at_centre, crossed_twice, skewed
 from linefollow_sim.controller.navigation import arrival
 from linefollow_sim.controller.vocab import RIGHT, STRAIGHT
+from linefollow_sim.controller.way_angles import WayReading
+from tests.test_way_angles import WIDTH, _ray_distance
 
 PITCH = 0.009525  # the QTR-8A's
 LATERAL = tuple((3.5 - i) * PITCH for i in range(8))  # sensor 0 leftmost
@@ -74,3 +79,39 @@ def test_tape_straight_on_at_the_centre_keeps_the_way_on() -> None:
     nav = _at_corner(frozenset({RIGHT, STRAIGHT}))
     at_centre(_mission(navigator=nav), LINE)
     assert nav.type[1] == 2 and 2 in nav.ways[1]
+
+
+def _fed(ways_deg: list[float], until_m: float) -> WayReading:
+    """The array driven across a junction at 0.10 m (ways as in test_way_angles) up to
+    ``until_m``, the tapes' ends round (the sharpest overlap a corner leaves)."""
+    reading = WayReading(LATERAL, WIDTH)
+    rays = [math.radians(a) for a in ways_deg] + [math.pi]
+    for k in range(round(until_m / 0.001) + 1):
+        s = 0.001 * k
+        mask = 0
+        for i, y in enumerate(LATERAL):
+            if min(_ray_distance(s, y, 0.10, phi) for phi in rays) <= WIDTH / 2:
+                mask |= 1 << i
+        reading.add(s, mask)
+    return reading
+
+
+def test_the_way_on_is_told_as_late_as_the_stop_on_the_centre_allows() -> None:
+    """Past a way leaving backwards (135 degrees) the last sensor off the line clears
+    before the centre: 1 cm on the line arrived on still lies under the middle (a way
+    on, read too soon); at the probe point, 2.35 cm past the centre, it does not."""
+    m = SimpleNamespace(
+        g=SimpleNamespace(lateral_offsets_m=lambda: LATERAL),
+        p=SimpleNamespace(line_width_m=WIDTH, brake_lead_m=0.004),
+        branch_offset_m=0.04,
+    )
+    phase = AngledCrossingPhase(m)
+    phase.begin_s = 0.07
+    assert math.radians(0) in _fed([135], 0.1005).ways(0.07)  # too soon: a way on
+    phase.reading = _fed([135], 0.11)
+    probe = phase.probe_s(m, 0.0)
+    assert probe == pytest.approx(0.10 + 0.04 - WIDTH / 2 - 0.004 - 0.003, abs=0.002)
+    phase.reading = _fed([135], probe)
+    assert [math.degrees(a) for a in phase.reading.ways(0.07)] == pytest.approx([135], abs=3)
+    phase.reading = _fed([0, 135], probe)
+    assert len(phase.reading.ways(0.07)) == 2  # a line on is still there

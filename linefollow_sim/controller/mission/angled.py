@@ -160,6 +160,8 @@ class AngledCrossingPhase(Phase):
         if m.edge_s - self.last_off_s < CLEAR_M and m.edge_s - self.begin_s < MAX_M:
             return m.hold_axis()
         side = self.axle_side_m(m)
+        if m.edge_s < self.probe_s(m, side) and m.edge_s - self.begin_s < MAX_M:
+            return m.hold_axis()
         turned = self.turned_sum / self.turned_n if self.turned_n else 0.0
         ways = []
         for a in self.reading.ways(self.begin_s, side):
@@ -185,6 +187,17 @@ class AngledCrossingPhase(Phase):
         m.to_centre.begin(centre_s, choice)
         m.go("to_centre")
         return m.hold_axis()
+
+    def probe_s(self, m, side: float) -> float:  # noqa: ANN001 - Mission
+        """Where (m of travel) the tape under the middle sensors tells a way on: as late as
+        the stop on the centre allows (the crossing's probe bound: a sensor offset past
+        the centre less half a tape, the braking lead and 3 mm). The line arrived on ends
+        half a width past the centre and a way leaving backwards (135 degrees) overlaps
+        it 1-2 cm on under the middle sensors: a reading ended sooner, where the last
+        way off the line left the array before the centre, read that as a way on."""
+        self.reading.ways(self.begin_s, side)  # (its centre)
+        lead = m.branch_offset_m - 0.5 * m.p.line_width_m - m.p.brake_lead_m - 0.003
+        return self.reading.centre_m + lead
 
     def axle_side_m(self, m) -> float:  # noqa: ANN001 - Mission
         """The axle's offset from the line arrived on now (left positive)."""
