@@ -54,6 +54,9 @@ def test_a_way_leaving_backwards_is_askew_though_it_reached_the_array_early() ->
     assert skewed(_mission(0.11), 0.10, back)
     drift = _history([(0.0, LINE), (0.05, LINE | 2), (0.10, LINE | 3)])
     assert not skewed(_mission(0.11), 0.10, drift)
+    # The history beginning inside the look-back (the follower's changes since the last
+    # turn): the mask before its first change was the line followed alone.
+    assert skewed(_mission(0.11), 0.10, _history([(0.091, LINE | 1), (0.10, LINE | 3)]))
 
 
 def _at_corner(ways: frozenset) -> MappingNavigator:

@@ -40,7 +40,10 @@ def skewed(m: "Mission", begin_s: float, history: list) -> bool:
         turned = 0.0
         for i in (a, b):
             on = None
-            light = False  # seen light first (a stretch begun before tells nothing)
+            # Seen light first (a stretch begun before tells nothing). The history holds
+            # the mask's changes since the follower took over after the last turn: one
+            # that begins inside the look-back had the line followed alone before it.
+            light = bool(history) and history[0][0] >= begin_s - 0.03
             for row in history:
                 if row[0] < begin_s - 0.03:
                     light = not row[1] >> i & 1  # (a mask holds till it changes)
