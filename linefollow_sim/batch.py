@@ -269,12 +269,34 @@ class FloorCache:
     """A worker's floors, one per maze, each with its sensors' blur (the raster and the
     blur are the costly part of a short run's start, and the same for every job on the
     maze): built on first use, kept for the jobs that follow, the oldest let go beyond
-    ``size`` floors or ``max_mb`` of them (a large maze's blur is 4 bytes a pixel)."""
+    ``size`` floors or ``max_mb`` of them (a large maze's blur is 4 bytes a pixel). Also
+    the maze files as loaded (:meth:`options`), ``size`` of them."""
 
     def __init__(self, size: int = 16, max_mb: float = 600.0) -> None:
         self.size = size
         self.max_mb = max_mb
         self._floors: dict[tuple[str, float], Any] = {}
+        self._mazes: dict[tuple[str, int, int], Any] = {}
+
+    def options(self, options: RunOptions) -> RunOptions:
+        """``options`` with its maze file loaded, once per file for all its jobs (a file
+        changed since is loaded again): an image track's decoding and a maze's checks
+        are the same for each job on it."""
+        if not isinstance(options.maze, Path):
+            return options
+        from linefollow_sim.track import load_maze
+
+        try:
+            st = options.maze.stat()
+        except OSError:
+            return options  # the run's own load names the file
+        key = (str(options.maze), st.st_mtime_ns, st.st_size)
+        maze = self._mazes.get(key)
+        if maze is None:
+            if len(self._mazes) >= self.size:
+                self._mazes.pop(next(iter(self._mazes)))
+            maze = self._mazes[key] = load_maze(options.maze)
+        return replace(options, maze=maze)
 
     def floor(self, spec: Any) -> Any:
         from linefollow_sim.track.raster import kept, rasterise
@@ -317,10 +339,10 @@ def run_job(
     row = _base_row(job)
     t0 = time.perf_counter()
     try:
-        spec = build_spec(job.options)
-        row["maze_name"] = spec.maze.name
         if _WORKER_FLOORS is None:
             _WORKER_FLOORS = FloorCache()
+        spec = build_spec(_WORKER_FLOORS.options(job.options))
+        row["maze_name"] = spec.maze.name
         result = simulate(spec, floor=_WORKER_FLOORS.floor(spec))
         report = build_report(result)
         truth = report.get("truth") or {}

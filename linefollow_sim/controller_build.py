@@ -50,9 +50,12 @@ COMPILED_MODULES = (
     "linefollow_sim.controller.mission.turning",
     "linefollow_sim.controller.mission.end_zone",
     "linefollow_sim.controller.mission.calibrate",
+    "linefollow_sim.controller.mission.race",
+    "linefollow_sim.controller.mission.race_profile",
     "linefollow_sim.sim.loop",
     "linefollow_sim.sim.link.instep",
     "linefollow_sim.sim.runlog",
+    "linefollow_sim.sim.race",
 )
 PURE_ENV = "LFS_PURE_CONTROLLER"
 _ROOT = Path(__file__).resolve().parent.parent

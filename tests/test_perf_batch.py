@@ -51,3 +51,42 @@ def test_the_summary_rows_are_the_run_files_rows(tmp_path: Path) -> None:
     assert rows == on_disk
     assert json.loads((tmp_path / "summary.json").read_text())["runs"] == on_disk
     assert np.isfinite([r["wall_time_s"] for r in rows]).all()
+
+
+def test_a_kept_floor_computes_its_derived_values_once_and_runs_the_same() -> None:
+    # The circuit: the race judge's course squares and traced centre line and the
+    # off-line meter's grid are computed from the floor, once per kept floor.
+    cache = batch.FloorCache()
+    jobs = batch.make_jobs([MAZES / "circuit.toml"], 2, [("sim.max_time_s", [3.0])])
+    specs = [build_spec(cache.options(j.options)) for j in jobs]
+    floor = cache.floor(specs[0])
+    reports = [build_report(simulate(spec, floor=cache.floor(spec))) for spec in specs]
+    assert {"course_cells", "near_line"} <= {
+        k if isinstance(k, str) else k[0] for k in floor.derived
+    }
+    assert any(isinstance(k, tuple) and k[0] == "centre_line" for k in floor.derived)
+    held = dict(floor.derived)
+    build_report(simulate(specs[0], floor=floor))
+    assert all(floor.derived[k] is v for k, v in held.items())  # reused, not made again
+    for spec, kept_report in zip(specs, reports):  # bit for bit as a fresh floor runs
+        fresh = build_report(simulate(spec))
+        fresh.pop("wall_time_s"), kept_report.pop("wall_time_s")
+        assert kept_report == fresh
+    calls = []
+    assert floor.memo("x", lambda: calls.append(1) or 5) == floor.memo("x", lambda: 6) == 5
+    assert calls == [1]
+
+
+def test_a_worker_loads_each_maze_file_once_and_again_when_it_changes(tmp_path: Path) -> None:
+    path = tmp_path / "corners.toml"
+    path.write_text((MAZES / "corners.toml").read_text())
+    cache = batch.FloorCache()
+    jobs = batch.make_jobs([path], 2, [])
+    a, b = (cache.options(j.options) for j in jobs)
+    assert a.maze is b.maze and a.seed != b.seed  # one load for both jobs
+    assert build_spec(a).maze == build_spec(jobs[0].options).maze
+    path.write_text((MAZES / "corners.toml").read_text() + "\n# edited\n")
+    assert cache.options(jobs[0].options).maze is not a.maze  # the file changed: loaded again
+    missing = batch.make_jobs([path], 1, [])[0].options
+    path.unlink()
+    assert cache.options(missing) is missing  # the run's own load names the file

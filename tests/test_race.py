@@ -39,7 +39,7 @@ def test_the_judge_counts_forward_crossings_of_the_finish_line_only():
     maze = load_maze(MAZES / "circuit.toml")
     floor = rasterise(maze)
     fx, fy = maze.points[maze.goal]
-    judge = RaceJudge(maze, floor, lambda x, y, h: [(x, y)], 0.002)
+    judge = RaceJudge(maze, floor, [(0.0, 0.0)], 0.002)
     t = 0.0
 
     def drive(x0, x1, y, steps=50):
@@ -75,7 +75,7 @@ def test_off_track_time_counts_ticks_with_no_sensor_over_tape():
     maze = load_maze(MAZES / "circuit.toml")
     floor = rasterise(maze)
     fx, fy = maze.points[maze.goal]
-    judge = RaceJudge(maze, floor, lambda x, y, h: [(x, y)], 0.002)
+    judge = RaceJudge(maze, floor, [(0.0, 0.0)], 0.002)
     judge.tick(0.0, fx - 0.1, fy, 0.0)  # behind the line: armed
     judge.tick(0.002, fx + 0.01, fy, 0.0)  # the first crossing: timed from here
     for k in range(100):
@@ -114,7 +114,7 @@ def test_a_robot_started_on_the_line_is_timed_from_when_it_next_comes_round():
     maze = load_maze(MAZES / "circuit.toml")
     floor = rasterise(maze)
     fx, fy = maze.points[maze.goal]
-    judge = RaceJudge(maze, floor, lambda x, y, h: [(x, y)], 0.002)
+    judge = RaceJudge(maze, floor, [(0.0, 0.0)], 0.002)
     judge.tick(0.0, fx - 0.001, fy, 0.0)  # on the line at the start
     judge.tick(0.1, fx + 0.05, fy, 0.0)  # rolls over it: not a timed crossing
     assert judge.crossings == []

@@ -144,6 +144,11 @@ class IRArray:
             self._noise_block,
         )
 
+    def sensor_offsets(self) -> list[tuple[float, float]]:
+        """Each sensor's (lateral, forward) offset from the axle midpoint, m (true, as
+        built), in the array's order."""
+        return list(zip(self._lateral, self._forwards))
+
     def sensor_positions(
         self, x_m: float, y_m: float, heading_rad: float
     ) -> list[tuple[float, float]]:

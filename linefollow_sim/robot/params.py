@@ -287,10 +287,10 @@ class EncoderParams(_Checked):
         edges = max(1, round(self.counts_per_motor_rev))
         poles = rng.standard_normal(edges) * self.pole_spread_counts
         if not self.edge_jitter_counts:
-            return tuple(float(v) for v in np.clip(poles, -0.45, 0.45))
+            return tuple(np.clip(poles, -0.45, 0.45).tolist())  # Python floats, exact
         turns = max(1, 4092 // edges)
         jitter = rng.standard_normal(edges * turns) * self.edge_jitter_counts
-        return tuple(float(v) for v in np.clip(np.tile(poles, turns) + jitter, -0.45, 0.45))
+        return tuple(np.clip(np.tile(poles, turns) + jitter, -0.45, 0.45).tolist())
 
     @property
     def counts_per_wheel_rev(self) -> float:

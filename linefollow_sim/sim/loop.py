@@ -176,7 +176,7 @@ class _Run:
             from linefollow_sim.sim.race import RaceJudge
 
             self.judge = RaceJudge(
-                maze, self.floor, self.world.ir.sensor_positions, self.tick_s, spec.robot
+                maze, self.floor, self.world.ir.sensor_offsets(), self.tick_s, spec.robot
             )
         if release:
             self.floor = None  # the blur is the sensors' now; nothing else reads the floor

@@ -87,7 +87,7 @@ class OffLineMeter:
     def __init__(
         self, maze: Maze, floor: Floor, tick_s: float, reach_m: float, limit_s: float | None
     ) -> None:
-        near = near_line_grid(maze, floor, reach_m)
+        near = floor.memo(("near_line", reach_m), lambda: near_line_grid(maze, floor, reach_m))
         self._near = near.astype(np.uint8).tobytes()  # flat: a bytes index is cheap per tick
         self._x0, _, _, self._y1 = floor.extent_m
         self._rows, self._cols = near.shape

@@ -55,7 +55,7 @@ class RaceJudge:
         self,
         maze: Maze,
         floor: Floor,
-        sensor_positions: Any,
+        sensor_offsets: Any,
         tick_s: float,
         robot: RobotParams | None = None,
     ) -> None:
@@ -69,13 +69,21 @@ class RaceJudge:
         self.ux, self.uy = math.cos(heading), math.sin(heading)
         self._armed = False  # the robot has been clearly behind the line since its last lap
         self._floor = floor
-        self._sensors = sensor_positions
+        # The sensors' offsets (lateral, forward, m), the middle first: on the line a
+        # middle sensor is over tape, so the off-track check usually stops at its first.
+        offsets = list(sensor_offsets)
+        mid = (len(offsets) - 1) / 2
+        self._offsets = sorted(offsets, key=lambda o: abs(offsets.index(o) - mid))
+        cov = np.ascontiguousarray(floor.coverage)
+        self._cov = cov.data.cast("B")  # flat, a Python int per item
+        self._cov_shape = (int(cov.shape[0]), int(cov.shape[1]))
+        self._last_cell: tuple[int, int] | None = None
         self._tick_s = tick_s
         self._prev: float | None = None
         self.crossings: list[float] = []
         self.off_track_s = 0.0
         self.done = False
-        self._cells, self._cx0, self._cy1 = course_cells(floor)
+        self._cells, self._cx0, self._cy1 = floor.memo("course_cells", lambda: course_cells(floor))
         self._cell_m = floor.resolution_m * max(1, round(CELL_M / floor.resolution_m))
         self._course = int(self._cells.sum())
         self._seen = np.zeros_like(self._cells)
@@ -85,6 +93,9 @@ class RaceJudge:
         """Mark the checkpoint squares under and next to the robot as passed."""
         r = int((self._cy1 - y) / self._cell_m)
         c = int((x - self._cx0) / self._cell_m)
+        if (r, c) == self._last_cell:
+            return  # marked at an earlier tick, and not cleared since
+        self._last_cell = (r, c)
         rows, cols = self._seen.shape
         self._seen[max(r - 1, 0) : min(r + 2, rows), max(c - 1, 0) : min(c + 2, cols)] = True
 
@@ -95,12 +106,17 @@ class RaceJudge:
         return float((self._seen & self._cells).sum()) / self._course
 
     def _on_tape(self, x: float, y: float, heading: float) -> bool:
+        """Any sensor over tape (a pixel more than half covered), for the true pose: the
+        positions as the IR array computes them, the pixel as the floor's world_to_pixel."""
         f = self._floor
-        rows, cols = f.coverage.shape
-        for px, py in self._sensors(x, y, heading):
-            col, row = f.world_to_pixel(px, py)
-            r, c = int(row), int(col)
-            if 0 <= r < rows and 0 <= c < cols and f.coverage[r, c] > 127:
+        rows, cols = self._cov_shape
+        cov, x0, y1, res = self._cov, f.x0_m, f.y1_m, f.resolution_m
+        c, s = math.cos(heading), math.sin(heading)
+        for lat, fwd in self._offsets:
+            fx, fy = x + fwd * c, y + fwd * s
+            col = int((fx - lat * s - x0) / res)
+            row = int((y1 - (fy + lat * c)) / res)
+            if 0 <= row < rows and 0 <= col < cols and cov[row * cols + col] > 127:
                 return True
         return False
 
@@ -124,6 +140,7 @@ class RaceJudge:
                 return self.done
             self.crossings.append(t_s)
             self._seen[:] = False
+            self._last_cell = None
             if len(self.crossings) > self.laps:
                 self.done = True
         return self.done
@@ -134,7 +151,12 @@ class RaceJudge:
             return None
         from linefollow_sim.sim.race_limit import limit_lap, trace_centre_line
 
-        pts = trace_centre_line(self._floor, self._maze.start_pose(), self._maze.line_width_m)
+        start, width = self._maze.start_pose(), self._maze.line_width_m
+        traced = self._floor.memo(
+            ("centre_line", start, width),
+            lambda: tuple(trace_centre_line(self._floor, start, width)),
+        )
+        pts = list(traced)
         x0, y0 = pts[0]
         x1, y1 = pts[-1]
         if len(pts) < 20 or math.hypot(x1 - x0, y1 - y0) > 0.02:

@@ -15,13 +15,16 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable, Hashable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
 from linefollow_sim.errors import ParamsError
 from linefollow_sim.track.model import Maze
+
+_T = TypeVar("_T")
 
 DEFAULT_RESOLUTION_M = 0.001  # 1 mm per pixel
 DEFAULT_MARGIN_M = 0.15  # floor beyond the maze, room for the robot's body
@@ -50,6 +53,11 @@ class Floor:
     @property
     def shape(self) -> tuple[int, int]:
         return (int(self.coverage.shape[0]), int(self.coverage.shape[1]))
+
+    def memo(self, key: Hashable, make: Callable[[], _T]) -> _T:
+        """``make()``, a value computed from this floor alone (and its maze) that a run
+        reads and does not change: a :class:`KeptFloor` keeps it for the runs after."""
+        return make()
 
     @property
     def image(self) -> np.ndarray:
@@ -607,6 +615,16 @@ class KeptFloor(Floor):
     blurs: dict[float, np.ndarray] = dataclasses.field(
         default_factory=dict, repr=False, compare=False
     )
+
+    derived: dict[Hashable, Any] = dataclasses.field(
+        default_factory=dict, repr=False, compare=False
+    )
+
+    def memo(self, key: Hashable, make: Callable[[], _T]) -> _T:
+        if key not in self.derived:
+            self.derived[key] = make()
+        value: _T = self.derived[key]
+        return value
 
     def blurred(self, sigma_m: float) -> np.ndarray:
         seen = self.blurs.get(sigma_m)
