@@ -1,7 +1,8 @@
 """Benchmarks: figures printed, never asserted in tests (machines here are shared and noisy).
 
     python scripts/bench.py [--only startup,process,loop,instructions,glue,breakdown,wall,
-                             big,batch,batchcount,scaling,validate,curves,patches]
+                             big,batch,sweep,batchcount,scaling,validate,curves,
+                             patches]
                             [--quick] [--repeat N]
 
 - ``startup``: the interpreter alone, then each import a run makes (``python -X
@@ -35,6 +36,9 @@
   status, peak RSS.
 - ``batch``: ``batch`` throughput over the bundled mazes (robot-seconds per wall second,
   and per CPU second of the workers and the parent) with 1 and 2 workers.
+- ``sweep``: the README's sweep as a user runs it (``linefollow-sim batch mazes/ --seeds 16
+  --set controller.follower=pid,bangbang,paper --workers 2``, the circuit too: 576 runs),
+  whole process: robot-seconds per wall second and per CPU second.
 - ``batchcount``: the same batch with 2 workers under valgrind (cachegrind, the workers
   traced): instructions of the parent and its workers together, and per robot-second
   (load-independent, where the wall-clock rates above move with the machine's load).
@@ -609,6 +613,31 @@ def bench_batch(seeds: int) -> None:
     print(f"2 workers / 1 worker: {rates[2] / rates[1]:.2f}x")
 
 
+def bench_sweep(repeat: int) -> None:
+    """The README's sweep, whole process: every bundled maze file (the circuit too) x
+    seeds 0-15 x the three followers, 2 workers."""
+    cmd = [sys.executable, "-m", "linefollow_sim", "batch", str(ROOT / "mazes"), "--seeds"]
+    cmd += ["16", "--set", "controller.follower=pid,bangbang,paper", "--workers", "2"]
+    print("== the README's sweep: mazes/ x 16 seeds x 3 followers, 2 workers, whole process ==")
+    best = None
+    for _ in range(repeat):
+        with tempfile.TemporaryDirectory() as tmp:
+            c0, t0 = _cpu_s(), time.perf_counter()
+            subprocess.run([*cmd, "--no-progress", "--out", tmp], check=True, capture_output=True)
+            wall, cpu = time.perf_counter() - t0, _cpu_s() - c0
+            rows = json.loads((Path(tmp) / "summary.json").read_text())["runs"]
+        robot_s = sum(float(r.get("sim_time_s") or 0) for r in rows)
+        ok = sum(r.get("status") == "ok" for r in rows)
+        if best is None or wall < best[0]:
+            best = (wall, cpu, robot_s, ok, len(rows))
+    wall, cpu, robot_s, ok, n = best
+    print(
+        f"{n} runs ({ok} ok), {robot_s:.0f} robot-s in {wall:.1f} s -> {robot_s / wall:.0f} "
+        f"robot-seconds per wall second; {cpu:.1f} CPU s -> {robot_s / cpu:.0f} per CPU second",
+        flush=True,
+    )
+
+
 # For `batchcount`: the batch of `batch` (3 seeds) with argv[1] workers, in this process.
 _BATCH_CHILD = r"""
 import sys, tempfile
@@ -791,7 +820,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--only",
-        default="startup,process,loop,instructions,glue,breakdown,wall,big,batch,scaling,"
+        default="startup,process,loop,instructions,glue,breakdown,wall,big,batch,sweep,scaling,"
         "validate,curves,patches",
     )
     ap.add_argument("--quick", action="store_true", help="one repeat, small mazes only")
@@ -818,6 +847,8 @@ def main() -> None:
         bench_big()
     if "batch" in parts:
         bench_batch(1 if args.quick else 3)
+    if "sweep" in parts:
+        bench_sweep(1 if args.quick else repeat)
     if "batchcount" in parts:
         bench_batchcount()
     if "scaling" in parts:
