@@ -142,7 +142,11 @@ PHASES = (
     "Reverse",
     "Calibrate",
 )
-INSTANCE_DEFAULTS = {("LineAxis", "SKIP_M")} | {(f"{p}Phase", "name") for p in PHASES}
+INSTANCE_DEFAULTS = (
+    {("LineAxis", "SKIP_M"), ("RaceNavigator", "name")}
+    | {(f"{p}Phase", "name") for p in PHASES}
+    | {("RacePhase", "name")}
+)
 
 
 def test_the_builds_classes_read_as_the_sources_do() -> None:

@@ -156,15 +156,16 @@ def test_side_markers_are_outer_sensors_dark_apart_from_the_line():
 def test_the_race_modules_learn_from_the_firmware_side_only():
     """The course, the profile and the position come from odometry and the array's mask:
     the race modules import math, array and the controller package, nothing of the
-    simulator."""
+    simulator (typing's names only for mypy, under TYPE_CHECKING)."""
     for module in (race_module, profile_module):
-        tree = ast.parse(Path(module.__file__).read_text())
+        built = Path(module.__file__)  # the source, or the compiled build beside it
+        tree = ast.parse((built.parent / (built.name.split(".")[0] + ".py")).read_text())
         for node in ast.walk(tree):
             if isinstance(node, ast.Import):
                 assert [a.name for a in node.names] == ["math"]
             elif isinstance(node, ast.ImportFrom):
                 name = node.module or ""
-                assert name == "array" or name.startswith("linefollow_sim.controller")
+                assert name in ("array", "typing") or name.startswith("linefollow_sim.controller")
 
 
 def run_race(tmp_path: Path, track: Path, name: str, settings: str = "", robot: str = "") -> dict:
