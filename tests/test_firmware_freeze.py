@@ -26,10 +26,26 @@ ROBOT_MODULES = {"array", "collections", "gc", "heapq", "json", "math", "sys", "
 build_mpy = load_script(FIRMWARE / "build_mpy.py", "build_mpy")
 
 
+def _type_checking_only(tree: ast.AST) -> set[int]:
+    """ids of the nodes under ``if TYPE_CHECKING:`` (the controller's own False: mypy's
+    names, never imported on the robot)."""
+    skipped: set[int] = set()
+    for node in ast.walk(tree):
+        test = node.test if isinstance(node, ast.If) else None
+        if isinstance(test, ast.Name) and test.id == "TYPE_CHECKING":
+            skipped.update(id(n) for stmt in node.body for n in ast.walk(stmt))
+    return skipped
+
+
 def _imports(path: Path) -> set[str]:
-    """Every module ``path`` imports (absolute imports; anywhere in the file)."""
+    """Every module ``path`` imports (absolute imports; anywhere in the file but under
+    ``if TYPE_CHECKING:``)."""
     names: set[str] = set()
-    for node in ast.walk(ast.parse(path.read_text())):
+    tree = ast.parse(path.read_text())
+    skipped = _type_checking_only(tree)
+    for node in ast.walk(tree):
+        if id(node) in skipped:
+            continue
         if isinstance(node, ast.Import):
             names.update(a.name for a in node.names)
         elif isinstance(node, ast.ImportFrom):
