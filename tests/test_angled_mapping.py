@@ -171,3 +171,31 @@ def test_a_generated_angled_maze_is_mapped_on_the_default_robot(tmp_path) -> Non
     report = build_report(simulate(spec))
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"], report["truth"]["problems"]
+
+
+def _read_7_degrees_short_of_west(heading_rad: float) -> MappingNavigator:
+    """North 0.5 m to a corner whose way is read 83 degrees to the left (7 short of
+    west: a reading 2 degrees off after a heading 5 off), then driven along
+    ``heading_rad`` 0.4 m to a dead end."""
+    nav = _nav(True)
+    assert nav.choose(frozenset({"+83"}), _straight(0.0, 0.5, math.pi / 2)) == "+83"
+    nav.choose(frozenset(), _straight(0.5, 0.4, heading_rad, 0.0, 0.5))
+    return nav
+
+
+def test_a_way_read_near_an_axis_and_driven_along_it_is_the_axis() -> None:
+    """Under the heading check (7 degrees) but off the axes' 5: the encoders, within 5
+    degrees of west, set the way and the map's heading on the axis (else every later
+    way carries the 7 degrees); the edge's far end lies due west."""
+    nav = _read_7_degrees_short_of_west(math.pi)
+    assert nav.leaving[(1, 2)] == 3 and 3 in nav.ways[1]
+    assert not any(abs(w - (2 + 83 / 90)) < 1e-9 for w in nav.ways[1])
+    assert nav.direction == 3
+    assert abs(nav.coordinate[2][1] - 0.5) < 1e-9
+
+
+def test_a_way_the_encoders_show_off_the_axes_keeps_its_reading() -> None:
+    """Driven 9 degrees short of west (an angled line): no axis within 5 degrees of the
+    encoders' direction, and the reading's 83 degrees stands."""
+    nav = _read_7_degrees_short_of_west(math.pi - math.radians(9.0))
+    assert abs(nav.leaving[(1, 2)] - (2 + 83 / 90)) < 1e-9

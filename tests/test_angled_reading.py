@@ -1,9 +1,12 @@
-"""The right-angle crossing's tests of a junction at other angles (``mission/skew.py``)
-and the map's way on dropped where the array, on the junction centre, shows none."""
+"""The right-angle crossing's tests of a junction at other angles (``mission/skew.py``),
+the map's way on dropped where the array, on the junction centre, shows none, and the
+turn to an angle taking the way on the centre."""
 
 from __future__ import annotations
 
+import importlib
 import math
+import sys
 from types import SimpleNamespace
 
 import pytest
@@ -12,8 +15,9 @@ from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.controller.mission.angled import AngledCrossingPhase
 from linefollow_sim.controller.mission.skew import at_centre, crossed_twice, skewed
 from linefollow_sim.controller.navigation import arrival
-from linefollow_sim.controller.vocab import RIGHT, STRAIGHT
+from linefollow_sim.controller.vocab import LEFT, RIGHT, STRAIGHT
 from linefollow_sim.controller.way_angles import WayReading
+from linefollow_sim.controller_build import PURE_ENV
 from tests.test_way_angles import WIDTH, _ray_distance
 
 PITCH = 0.009525  # the QTR-8A's
@@ -118,3 +122,57 @@ def test_the_way_on_is_told_as_late_as_the_stop_on_the_centre_allows() -> None:
     assert [math.degrees(a) for a in phase.reading.ways(0.07)] == pytest.approx([135], abs=3)
     phase.reading = _fed([0, 135], probe)
     assert len(phase.reading.ways(0.07)) == 2  # a line on is still there
+
+
+def _turn_mission(rotation_rad: float) -> SimpleNamespace:
+    """What TurnPhase reads of the mission: the robot turned ``rotation_rad`` left."""
+    stops: list[str] = []
+    return SimpleNamespace(
+        axis=SimpleNamespace(held_rad=0.0, clear=lambda: None),
+        p=SimpleNamespace(
+            min_back_rad=2.5,
+            max_back_rad=3.6,
+            max_turn_rad=2.4,
+            angled_ways=True,
+            turn_duty=0.3,
+            turn_slow_duty=0.15,
+        ),
+        min_turn_rad=0.5,
+        reopen=None,
+        odo=SimpleNamespace(distance_m=0.0, rotation_rad=rotation_rad),
+        point_side_m=0.0,
+        g=SimpleNamespace(sensor_offset_m=0.04, sensor_count=8),
+        mid_sensor=3.5,
+        go=stops.append,
+        stops=stops,
+    )
+
+
+def _plain_turn_phase(monkeypatch) -> type:
+    """TurnPhase from its plain source (what MicroPython runs; a compiled one takes only
+    a Mission), the module imported before restored after the test."""
+    name = "linefollow_sim.controller.mission.turning"
+    monkeypatch.setenv(PURE_ENV, "1")
+    monkeypatch.setattr(
+        sys.modules["linefollow_sim.controller.mission"], "turning", sys.modules[name]
+    )
+    monkeypatch.delitem(sys.modules, name)
+    module = importlib.import_module(name)
+    assert module.__file__.endswith(".py")
+    return module.TurnPhase
+
+
+def test_a_turn_to_an_angle_takes_the_run_on_the_centre_beside_another_way(monkeypatch) -> None:
+    """Turned 45 degrees towards a way read at +48 with a right-angle way 39 degrees
+    beyond it: both lie under the array, the far one at its left edge (sensors 0-1), the
+    one asked for on the centre (3-4). The turn to the angle takes it; a right-angle
+    turn left watches the run at the edge, still coming, and turns on."""
+    turn_phase = _plain_turn_phase(monkeypatch)
+    mask = 1 << 0 | 1 << 1 | 1 << 3 | 1 << 4
+    for way, taken in (("+48", True), (LEFT, False)):
+        m = _turn_mission(0.0)
+        turn = turn_phase()
+        turn.begin(m, way)
+        m.odo.rotation_rad = math.radians(45.0)
+        turn.step(m, 0.0, 0.0, mask, None)
+        assert (m.stops == ["stop"]) is taken, way

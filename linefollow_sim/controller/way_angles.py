@@ -358,6 +358,31 @@ def turn_window(
     return (1 if target > 0 else -1), max(0.0, a - ANGLE_TOLERANCE_RAD), a + ANGLE_TOLERANCE_RAD
 
 
+def centre_run(mask: int, count: int, from_left: bool) -> float | None:
+    """The middle index of the run of dark sensors nearest the array's middle (ties: the
+    one on the ``from_left`` side), None if none is dark: a turn to an angle takes its
+    way there. Two ways 33-45 degrees apart lie under the array at once, and the run at
+    the edge turned towards is the farther one (``line_sensor.edge_run_middle``, the
+    right-angle turn's): the way asked for passed the centre unseen."""
+    mid = 0.5 * (count - 1)
+    best = None
+    best_d = 0.0
+    i = 0
+    while i < count:
+        if mask >> i & 1:
+            j = i
+            while j + 1 < count and mask >> (j + 1) & 1:
+                j += 1
+            c = 0.5 * (i + j)
+            d = abs(c - mid)
+            if best is None or d < best_d or d == best_d and not from_left:
+                best, best_d = c, d
+            i = j + 1
+        else:
+            i += 1
+    return best
+
+
 def turned_by(way: str, along_m: float, side_m: float) -> tuple[float, float]:
     """Where a point lies after a turn by the angle token ``way`` (as
     ``turning.turned_offsets``): (ahead, to the left) of the axle, for a point that lay
@@ -416,8 +441,10 @@ def driven_way(nav, prev: int, leave: float, at) -> float | None:  # noqa: ANN00
     driven before; one driven before was measured then, so the robot left along a way the
     reading missed: it is added)."""
     meas = measured_direction(nav, at)
-    if meas is None or same_direction(leave, meas, HEADING_CHECK_RAD):
+    if meas is None:
         return None
+    if same_direction(leave, meas, HEADING_CHECK_RAD):
+        return axis_way(nav, prev, leave, meas)
     meas = on_axis(meas)
     # Not a sideways step (an S-bend ends heading along the way it left along, a straight
     # along its chord): the heading it arrived with is nearer the chord's.
@@ -440,6 +467,25 @@ def driven_way(nav, prev: int, leave: float, at) -> float | None:  # noqa: ANN00
         nav.type[prev] += 1
     ways.add(meas)
     return meas
+
+
+def axis_way(nav, prev: int, leave: float, meas: float) -> float | None:  # noqa: ANN001
+    """The axis a way ``leave`` of point ``prev``, off the axes by less than
+    ``HEADING_CHECK_RAD`` but more than ``AXIS_RAD``, ran along by the encoders
+    (``meas`` within ``AXIS_RAD`` of it), else None. Two small errors added up (a way
+    read 2 degrees off, after a heading 5 degrees off) leave the map's heading 5-10
+    degrees off an axis, under the heading check: uncorrected, every later way the map
+    carries that offset and no straight snaps back onto the axes (a 1 m edge ends 10 cm
+    to the side)."""
+    axis = on_axis(meas)
+    ways = nav.ways[prev]
+    if axis != int(axis) or leave == int(leave) or axis in ways:
+        return None
+    if leave in nav.driven[prev]:
+        return None  # (measured when driven: the map's value)
+    ways.discard(leave)
+    ways.add(axis)
+    return axis
 
 
 # A point met again is read again, and a way misread once (a 45-degree way as straight

@@ -130,6 +130,7 @@ class TurnPhase(Phase):
         self.blind = False  # turn round by the encoders alone
         self.aim_rad: float | None = None  # where the new line was last seen to lie
         self.was_blind = False  # the last turn was blind
+        self.middle = edge_run_middle  # the run watched (way_angles.centre_run at an angle)
 
     def begin(self, m: "Mission", way: str) -> None:
         self.direction = 1 if way in (LEFT, BACK) else -1
@@ -138,10 +139,13 @@ class TurnPhase(Phase):
         back = way == BACK
         self.min_rad = m.p.min_back_rad if back else m.min_turn_rad
         self.max_rad = m.p.max_back_rad if back else m.p.max_turn_rad
+        self.middle = edge_run_middle
         if way[:1] in ("+", "-"):
             # To a target angle: the line under the centre, the encoders' turn within a
             # tolerance of the way's angle (way_angles.turn_window).
-            from linefollow_sim.controller.way_angles import turn_window
+            from linefollow_sim.controller.way_angles import centre_run, turn_window
+
+            self.middle = centre_run
 
             ahead = m.reopen[1] - m.odo.distance_m if m.reopen is not None else 0.0
             side = m.point_side_m
@@ -174,7 +178,7 @@ class TurnPhase(Phase):
             duty = min(duty, max(m.calibrating.min_duty, 0.5 * left))
             m.calibrating.unstick(m, m.p.turn_duty)
         elif turned >= self.min_rad:
-            middle = edge_run_middle(mask, m.g.sensor_count, self.direction > 0)
+            middle = self.middle(mask, m.g.sensor_count, self.direction > 0)
             # How far (sensors) the run on the side turned towards lies past the centre.
             past = None if middle is None else (middle - m.mid_sensor) * self.direction
             aim = self.aim_rad
