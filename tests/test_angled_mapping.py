@@ -13,6 +13,7 @@ from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.controller.navigation import arrival
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
 from linefollow_sim.controller.way_angles import (
+    agreement,
     choose_again,
     direction_value,
     match_ways,
@@ -199,3 +200,13 @@ def test_a_way_the_encoders_show_off_the_axes_keeps_its_reading() -> None:
     encoders' direction, and the reading's 83 degrees stands."""
     nav = _read_7_degrees_short_of_west(math.pi - math.radians(9.0))
     assert abs(nav.leaving[(1, 2)] - (2 + 83 / 90)) < 1e-9
+
+
+def test_a_point_met_along_a_way_it_lacks_is_recognised_by_the_others() -> None:
+    """A junction (-65, +64 off the arrival) whose way arrived along now (west, 3) the map
+    dropped when a turn missed it: the other two pair, and it is the point, with the
+    paper's reach (1); with another way unpaired instead it is not."""
+    stored = {1.71, 4.32}
+    assert agreement(stored, {1.71, 3, 4.28}, 3) == (1, 3)
+    assert agreement(stored, {1.71, 3, 2.6}, 3) == (0, 3)
+    assert agreement({1.71, 3, 4.32}, {1.71, 3, 4.28}, 3) == (2, 3)

@@ -553,12 +553,13 @@ def cover_ways(stored: set, seen: set, tolerance_rad: float = COVER_TOLERANCE_RA
 
 def one_way_off(stored: set, seen: set, back: float) -> dict | None:
     """{seen value: stored value} where the two sets differ by one way exactly and the
-    rest pair (:func:`cover_ways`), the way arrived along (``back``) among them; else
-    None."""
+    rest pair (:func:`cover_ways`), the way arrived along (``back``) among them or the
+    one seen now that the point lacks (dropped when a turn missed it, or never read);
+    else None."""
     if abs(len(stored) - len(seen)) != 1:
         return None
     pairing, extra = cover_ways(stored, seen)
-    if back not in pairing or len(pairing) != min(len(stored), len(seen)):
+    if len(pairing) != min(len(stored), len(seen)) or back not in pairing and extra != [back]:
         return None
     return pairing
 
@@ -610,7 +611,8 @@ def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) ->
         # of its readings).
         pairing, extra = cover_ways(nav.ways[n], outs)
         for v in extra:
-            if UNION and v != back:
+            if UNION and v != back or v == back == arrived:
+                # (the way arrived along is one, though the map lacks it: one_way_off)
                 nav.ways[n].add(v)
                 nav.type[n] += 1
                 pairing[v] = v
@@ -760,7 +762,7 @@ def agreement(stored: set, seen: set, back: float) -> tuple:
         return 2, pairing[back]
     pairing = one_way_off(stored, seen, back)
     if pairing is not None:
-        return 1, pairing[back]
+        return 1, pairing.get(back, back)
     return 0, back
 
 
