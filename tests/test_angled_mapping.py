@@ -210,3 +210,15 @@ def test_a_point_met_along_a_way_it_lacks_is_recognised_by_the_others() -> None:
     assert agreement(stored, {1.71, 3, 4.28}, 3) == (1, 3)
     assert agreement(stored, {1.71, 3, 2.6}, 3) == (0, 3)
     assert agreement({1.71, 3, 4.32}, {1.71, 3, 4.28}, 3) == (2, 3)
+
+
+def test_only_segments_along_the_axes_teach_the_odometry_frame() -> None:
+    """A way read at an angle errs by a few degrees (under the heading check): the chord
+    driven along it would teach the frame that error, and the encoders' direction after
+    it would agree with the next misread. On an angled maze the frame learns from the
+    axes' segments only; the right-angle map from every straight."""
+    for angled, samples in ((True, 1), (False, 2)):
+        nav = _nav(angled)
+        nav.choose(frozenset({"+45"}), _straight(0.0, 0.5, math.pi / 2))
+        nav.choose(frozenset(), _straight(0.5, 0.4, math.radians(139.0), 0.0, 0.5))
+        assert len(nav._frames) == samples, angled

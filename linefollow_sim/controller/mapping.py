@@ -389,8 +389,8 @@ class MappingNavigator(Navigator):
             curve = self._side_step(at)
         if curve is None:
             coord = (px + at.segment_m * dx, py + at.segment_m * dy)
-            if fixed is None:
-                self._learn_frame(at, leave)
+            if fixed is None and (leave == int(leave) or not self.angled):
+                self._learn_frame(at, leave)  # (an angle's reading errs: the axes teach)
         elif curve[0] == 0:  # an S-bend: a sideways step, no net turn
             vx, vy = curve[1]
             coord = (px + vx, py + vy)
