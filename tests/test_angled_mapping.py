@@ -6,6 +6,7 @@ its way choosing again, and a generated angled maze mapped in simulation."""
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import pytest
 
@@ -13,11 +14,13 @@ from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.controller.navigation import arrival
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
 from linefollow_sim.controller.way_angles import (
+    absolute_value,
     agreement,
     choose_again,
     direction_value,
     match_ways,
     on_axis,
+    settle_arrival,
     turn_between,
 )
 from linefollow_sim.evaluation.map_grading import grade_map
@@ -222,3 +225,15 @@ def test_only_segments_along_the_axes_teach_the_odometry_frame() -> None:
         nav.choose(frozenset({"+45"}), _straight(0.0, 0.5, math.pi / 2))
         nav.choose(frozenset(), _straight(0.5, 0.4, math.radians(139.0), 0.0, 0.5))
         assert len(nav._frames) == samples, angled
+
+
+def test_a_way_misread_from_both_sides_is_asked_for_as_read_now() -> None:
+    """A junction's 65-degree ways read as right angles twice, from two sides: the way
+    the map holds at 3.3 is read now as "right" (2.7, 54 degrees off: over the pairing's
+    25) and the one at 4.3 as "left" (0.7): each is asked for as read now, the nearest
+    pairs first, not by the map's angle (a turn of 36 degrees that finds no line)."""
+    ways = {1.7, 3.3, 4.3}
+    nav = SimpleNamespace(direction=3.7, ways=[set(), ways], leaving={}, driven=[set(), {1.7}])
+    outs = {absolute_value(3.7, w) for w in (LEFT, RIGHT)} | {1.7}  # 0.7, 2.7
+    tokens = settle_arrival(nav, 1, 0, None, frozenset({LEFT, RIGHT}), outs)
+    assert tokens[3.3] == RIGHT and tokens[4.3] == LEFT

@@ -616,10 +616,23 @@ def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) ->
                 nav.ways[n].add(v)
                 nav.type[n] += 1
                 pairing[v] = v
+        # The rest, for the way to ask for only: nearest first within TOKEN_TOLERANCE_RAD.
+        wide, _ = cover_ways(nav.ways[n], outs, TOKEN_TOLERANCE_RAD)
+        taken = list(pairing.values())
+        for v in sorted(wide):
+            if v not in pairing and wide[v] not in taken:
+                pairing[v] = wide[v]
+                taken.append(wide[v])
     for v in read:
         if v in pairing:
             tokens[pairing[v]] = read[v]
     return tokens
+
+
+# A way read twice, from two sides, each time 25-30 degrees off (a 65-degree way read as
+# a right angle): the way read now nearest a way the map holds is the one to turn to
+# (pairs taken nearest first; a point's ways lie 33 degrees apart at least).
+TOKEN_TOLERANCE_RAD = math.radians(60.0)
 
 
 def opposite_value(direction: float) -> float:
