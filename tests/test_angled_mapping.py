@@ -6,6 +6,7 @@ its way choosing again, and a generated angled maze mapped in simulation."""
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import pytest
 
@@ -13,10 +14,13 @@ from linefollow_sim.controller.mapping import MappingNavigator
 from linefollow_sim.controller.navigation import arrival
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
 from linefollow_sim.controller.way_angles import (
+    absolute_value,
+    agreement,
     choose_again,
     direction_value,
     match_ways,
     on_axis,
+    settle_arrival,
     turn_between,
 )
 from linefollow_sim.evaluation.map_grading import grade_map
@@ -171,3 +175,65 @@ def test_a_generated_angled_maze_is_mapped_on_the_default_robot(tmp_path) -> Non
     report = build_report(simulate(spec))
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"], report["truth"]["problems"]
+
+
+def _read_7_degrees_short_of_west(heading_rad: float) -> MappingNavigator:
+    """North 0.5 m to a corner whose way is read 83 degrees to the left (7 short of
+    west: a reading 2 degrees off after a heading 5 off), then driven along
+    ``heading_rad`` 0.4 m to a dead end."""
+    nav = _nav(True)
+    assert nav.choose(frozenset({"+83"}), _straight(0.0, 0.5, math.pi / 2)) == "+83"
+    nav.choose(frozenset(), _straight(0.5, 0.4, heading_rad, 0.0, 0.5))
+    return nav
+
+
+def test_a_way_read_near_an_axis_and_driven_along_it_is_the_axis() -> None:
+    """Under the heading check (7 degrees) but off the axes' 5: the encoders, within 5
+    degrees of west, set the way and the map's heading on the axis (else every later
+    way carries the 7 degrees); the edge's far end lies due west."""
+    nav = _read_7_degrees_short_of_west(math.pi)
+    assert nav.leaving[(1, 2)] == 3 and 3 in nav.ways[1]
+    assert not any(abs(w - (2 + 83 / 90)) < 1e-9 for w in nav.ways[1])
+    assert nav.direction == 3
+    assert abs(nav.coordinate[2][1] - 0.5) < 1e-9
+
+
+def test_a_way_the_encoders_show_off_the_axes_keeps_its_reading() -> None:
+    """Driven 9 degrees short of west (an angled line): no axis within 5 degrees of the
+    encoders' direction, and the reading's 83 degrees stands."""
+    nav = _read_7_degrees_short_of_west(math.pi - math.radians(9.0))
+    assert abs(nav.leaving[(1, 2)] - (2 + 83 / 90)) < 1e-9
+
+
+def test_a_point_met_along_a_way_it_lacks_is_recognised_by_the_others() -> None:
+    """A junction (-65, +64 off the arrival) whose way arrived along now (west, 3) the map
+    dropped when a turn missed it: the other two pair, and it is the point, with the
+    paper's reach (1); with another way unpaired instead it is not."""
+    stored = {1.71, 4.32}
+    assert agreement(stored, {1.71, 3, 4.28}, 3) == (1, 3)
+    assert agreement(stored, {1.71, 3, 2.6}, 3) == (0, 3)
+    assert agreement({1.71, 3, 4.32}, {1.71, 3, 4.28}, 3) == (2, 3)
+
+
+def test_only_segments_along_the_axes_teach_the_odometry_frame() -> None:
+    """A way read at an angle errs by a few degrees (under the heading check): the chord
+    driven along it would teach the frame that error, and the encoders' direction after
+    it would agree with the next misread. On an angled maze the frame learns from the
+    axes' segments only; the right-angle map from every straight."""
+    for angled, samples in ((True, 1), (False, 2)):
+        nav = _nav(angled)
+        nav.choose(frozenset({"+45"}), _straight(0.0, 0.5, math.pi / 2))
+        nav.choose(frozenset(), _straight(0.5, 0.4, math.radians(139.0), 0.0, 0.5))
+        assert len(nav._frames) == samples, angled
+
+
+def test_a_way_misread_from_both_sides_is_asked_for_as_read_now() -> None:
+    """A junction's 65-degree ways read as right angles twice, from two sides: the way
+    the map holds at 3.3 is read now as "right" (2.7, 54 degrees off: over the pairing's
+    25) and the one at 4.3 as "left" (0.7): each is asked for as read now, the nearest
+    pairs first, not by the map's angle (a turn of 36 degrees that finds no line)."""
+    ways = {1.7, 3.3, 4.3}
+    nav = SimpleNamespace(direction=3.7, ways=[set(), ways], leaving={}, driven=[set(), {1.7}])
+    outs = {absolute_value(3.7, w) for w in (LEFT, RIGHT)} | {1.7}  # 0.7, 2.7
+    tokens = settle_arrival(nav, 1, 0, None, frozenset({LEFT, RIGHT}), outs)
+    assert tokens[3.3] == RIGHT and tokens[4.3] == LEFT
