@@ -277,7 +277,7 @@ class _SweepMission:
 
     def fail(self, reason: str):
         self.failed = reason
-        return race_module.Command(0.0, 0.0)
+        return (0.0, 0.0)
 
 
 def test_a_back_up_that_finds_nothing_sweeps_left_then_right_before_giving_up():

@@ -9,7 +9,7 @@ controller file's ``line_polarity``, or (``auto``) what the sweep saw (see
 
 import math
 
-from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.contract import STOP
 from linefollow_sim.controller.segments import START
 
 # The slowest duty the sweep turns at near a target; a gearbox whose friction holds the
@@ -28,14 +28,14 @@ class CalibratePhase:
         self._still = 0
         self._last_rad = 0.0
 
-    def _rotate_towards(self, m, target_rad: float, duty: float) -> Command | None:
+    def _rotate_towards(self, m, target_rad: float, duty: float) -> tuple | None:
         err = target_rad - m.odo.rotation_rad
         if abs(err) < math.radians(1.5):
             return None
         # Slow down over the last few degrees so the brake does not overshoot.
         d = min(duty, max(self.min_duty, 0.5 * abs(err)))
         d = d if err > 0 else -d
-        return Command(-d, d)
+        return (-d, d)
 
     def unstick(self, m, duty: float) -> None:
         """Commanded to turn, the encoders unmoved for STILL_TICKS: the duty is inside
@@ -48,7 +48,7 @@ class CalibratePhase:
             self.min_duty = min(duty, self.min_duty + STICTION_STEP)
             self._still = 0
 
-    def step(self, m, raw: tuple) -> Command:
+    def step(self, m, raw: tuple) -> tuple:
         m.calibration.update(raw)
         while self._targets:
             cmd = self._rotate_towards(m, self._targets[0], m.p.calibrate_duty)

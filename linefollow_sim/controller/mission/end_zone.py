@@ -9,7 +9,7 @@ there by its encoders (``reverse``), and the array is then over the goal's own l
 on a short goal edge.)
 """
 
-from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.contract import STOP
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import (
@@ -115,7 +115,7 @@ class ReversePhase(Phase):
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if s > self.to_s:
             forward = m.hold_axis()
-            return Command(-forward[1], -forward[0])
+            return (-forward[1], -forward[0])
         if abs(m.speed.mps) > m.p.stopped_mps:
             return STOP
         m.turning.blind = True

@@ -14,7 +14,7 @@
 
 import math
 
-from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.contract import STOP
 from linefollow_sim.controller.line_sensor import one_dark_run
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
@@ -145,7 +145,7 @@ class FollowPhase(Phase):
                 if turned > m.p.max_search_rad:
                     return m.fail("lost the line off the side of the array")
                 d = m.p.turn_slow_duty * self.search_dir
-                return Command(-d, d)
+                return (-d, d)
             self.search_rad = None
             m.follower.reset()
         if offset is None:

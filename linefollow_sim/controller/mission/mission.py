@@ -301,7 +301,7 @@ class Mission:
             f.rotations.clear()  # only the open segment's rotations are ever read
         return seg
 
-    def hold_axis(self, duty: float | None = None) -> Command:
+    def hold_axis(self, duty: float | None = None) -> tuple:
         """Drive at junction speed (or ``duty``) along the line's direction, by the encoders.
 
         Where the array cannot steer (crossing a junction, onto its centre, into the end
@@ -310,7 +310,7 @@ class Mission:
         err = self.axis.held_rad - self.odo.rotation_rad
         u = max(-0.15, min(0.15, self.p.heading_gain_per_rad * err))
         d = self.p.junction_duty if duty is None else duty
-        return Command(max(-1.0, d - u), min(1.0, d + u))
+        return (max(-1.0, d - u), min(1.0, d + u))
 
     def begin_turn(self, way: str) -> None:
         self.stopping.pending = way

@@ -24,7 +24,6 @@ sees; none: lost.
 
 import math
 
-from linefollow_sim.controller.contract import Command
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.mission.race_profile import (
     CoursePosition,
@@ -72,7 +71,7 @@ class RacePhase(Phase):
     def __init__(self) -> None:
         self.lost_at: float | None = None  # distance where the array last lost the line
         self.back_from: float | None = None  # distance where it began to back up
-        self.last = Command(0.0, 0.0)
+        self.last = (0.0, 0.0)
         self.pace = 1.0  # share of the fixed follower's command: lowered after each loss
         self.recoveries = 0
         self.mode = ""  # learn, profile or fixed; set on the first tick
@@ -111,7 +110,7 @@ class RacePhase(Phase):
         self.mode = FIXED
         self.why = why
 
-    def step(self, m, t: float, s: float, mask: int, offset) -> Command:  # noqa: ANN001
+    def step(self, m, t: float, s: float, mask: int, offset) -> tuple:  # noqa: ANN001
         if not self.mode:
             self._begin(m)
         self._speed(t, s)
@@ -136,7 +135,7 @@ class RacePhase(Phase):
         duty = m.p.race_learn_duty if self.mode == LEARN else m.p.race_duty
         left, right = _follow(m, offset, t, duty)
         pace = 1.0 if self.mode == LEARN else self.pace
-        self.last = Command(left * pace, right * pace)
+        self.last = (left * pace, right * pace)
         return self.last
 
     def _speed(self, t: float, s: float) -> None:
@@ -184,7 +183,7 @@ class RacePhase(Phase):
             self.caps,
         )
 
-    def _profiled(self, m, t: float, s: float, offset: float, where: CoursePosition) -> Command:  # noqa: ANN001
+    def _profiled(self, m, t: float, s: float, offset: float, where: CoursePosition) -> tuple:  # noqa: ANN001
         """The PID at the base duty the speed profile asks for here."""
         p = m.p
         v = self._v[2]
@@ -204,9 +203,9 @@ class RacePhase(Phase):
         u += p.race_feedforward * ff
         u = max(-1.0, min(1.0, u))
         duty = max(-1.0, min(1.0 - STEER_RESERVE * abs(u), duty))
-        return Command(max(-1.0, min(1.0, duty - u)), max(-1.0, min(1.0, duty + u)))
+        return (max(-1.0, min(1.0, duty - u)), max(-1.0, min(1.0, duty + u)))
 
-    def _lost(self, m, s: float) -> Command:  # noqa: ANN001
+    def _lost(self, m, s: float) -> tuple:  # noqa: ANN001
         p = m.p
         if self.back_from is not None:  # backing up (s falls as the wheels reverse)
             if self.sweep_from is not None or self.back_from - s > p.race_back_m:
@@ -223,7 +222,7 @@ class RacePhase(Phase):
                 last = self.last
                 top = max(abs(last[0]), abs(last[1]), 1e-6)
                 k = min(1.0, p.race_learn_duty / top)
-                self.last = Command(last[0] * k, last[1] * k)
+                self.last = (last[0] * k, last[1] * k)
         if s - self.lost_at > p.race_lost_m:
             if self.recoveries >= p.race_max_recoveries:
                 return m.fail("lost the line " + str(self.recoveries + 1) + " times")
@@ -234,7 +233,7 @@ class RacePhase(Phase):
             return self._back(m)
         return self.last
 
-    def _back(self, m) -> Command:  # noqa: ANN001
+    def _back(self, m) -> tuple:  # noqa: ANN001
         """Back up the way it came: each wheel back to where it was when the line was
         lost (undoing a turn made since, which a straight back-up would not), then
         straight on back."""
@@ -242,10 +241,10 @@ class RacePhase(Phase):
         dl, dr = m.odo.left_m - left0, m.odo.right_m - right0
         most = max(dl, dr)
         if most < 0.005:
-            return Command(-self.BACK_DUTY, -self.BACK_DUTY)
-        return Command(-self.BACK_DUTY * max(0.0, dl) / most, -self.BACK_DUTY * max(0.0, dr) / most)
+            return (-self.BACK_DUTY, -self.BACK_DUTY)
+        return (-self.BACK_DUTY * max(0.0, dl) / most, -self.BACK_DUTY * max(0.0, dr) / most)
 
-    def _sweep(self, m) -> Command:  # noqa: ANN001
+    def _sweep(self, m) -> tuple:  # noqa: ANN001
         """Backed up ``race_back_m`` without finding the line: turn in place up to
         SWEEP_RAD to the left, then as far to the right, until the array sees it."""
         rot = m.odo.rotation_rad
@@ -265,7 +264,7 @@ class RacePhase(Phase):
                 + " degrees either way without finding it"
             )
         d = self.SWEEP_DUTY * self.sweep_side
-        return Command(-d, d)
+        return (-d, d)
 
     def _slow_here(self, p, at_m: float) -> None:  # noqa: ANN001
         """Plan the stretch before and after ``at_m`` (m along the lap) slower."""

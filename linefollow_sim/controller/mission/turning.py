@@ -22,7 +22,7 @@ alone, slowing over the last degrees.
 
 import math
 
-from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.contract import STOP
 from linefollow_sim.controller.line_sensor import edge_run_middle, one_dark_run
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import BACK, EXPLORE, LEFT, RETURN, RIGHT
@@ -114,7 +114,7 @@ class BackUpPhase(Phase):
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
         if s > self.to_s + 0.001:
             forward = m.hold_axis(m.p.back_up_duty)
-            return Command(-forward[1], -forward[0])
+            return (-forward[1], -forward[0])
         m.go("stop")  # the turn that was pending follows once stopped
         return STOP
 
@@ -209,4 +209,4 @@ class TurnPhase(Phase):
             elif aim is not None:
                 duty = m.p.turn_slow_duty
         d = duty * self.direction
-        return Command(-d, d)
+        return (-d, d)
