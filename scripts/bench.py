@@ -1,8 +1,8 @@
 """Benchmarks: figures printed, never asserted in tests (machines here are shared and noisy).
 
     python scripts/bench.py [--only startup,process,loop,instructions,glue,breakdown,wall,
-                             big,batch,sweep,batchcount,scaling,validate,curves,
-                             patches]
+                             big,batch,sweep,batchcount,sweepcount,scaling,validate,
+                             curves,patches]
                             [--quick] [--repeat N]
 
 - ``startup``: the interpreter alone, then each import a run makes (``python -X
@@ -42,6 +42,10 @@
 - ``batchcount``: the same batch with 2 workers under valgrind (cachegrind, the workers
   traced): instructions of the parent and its workers together, and per robot-second
   (load-independent, where the wall-clock rates above move with the machine's load).
+- ``sweepcount``: the sweep's jobs under valgrind (cachegrind): every bundled maze file x
+  seed 0 x the three followers (36 runs) in one process, each maze's floor kept as a
+  worker keeps it, less the same process stopped after its warm-up job: instructions per
+  robot-second of the jobs themselves (load-independent; the start-up and the pool aside).
 - ``scaling``: mapping runs on generated mazes of about 10, 30, 100 and 300 junctions, each
   in a fresh process: wall time, steps per second, peak memory (max RSS), raster size.
 - ``validate``: loading and validating a generated 60x60 maze file.
@@ -681,6 +685,54 @@ def bench_batchcount() -> None:
     )
 
 
+# For `sweepcount`: the sweep's jobs of one seed in this process, one at a time (argv[1]:
+# 0 runs only the first, the warm-up both counts share).
+_SWEEP_CHILD = r"""
+import sys
+from pathlib import Path
+from linefollow_sim import batch
+mazes = batch.expand_mazes([Path(sys.argv[2])])
+sets = batch.parse_sets(["controller.follower=pid,bangbang,paper"])
+jobs = batch.make_jobs(mazes, 1, sets)
+batch._preload(jobs)
+batch.run_jobs(jobs[:1])
+rows = batch.run_jobs(jobs) if sys.argv[1] == "1" else []
+print("ROBOT_S", sum(float(r.get("sim_time_s") or 0) for r in rows), len(rows))
+"""
+
+
+def _instructions(code: str, *args: str) -> tuple[int, str]:
+    """(instructions, stdout) of ``python -c code args`` under valgrind (cachegrind)."""
+    cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null"]
+    env = dict(os.environ, **VALGRIND_ENV)
+    proc = subprocess.run(
+        [*cmd, sys.executable, "-c", code, *args], capture_output=True, text=True, env=env
+    )
+    refs = [ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln]
+    if proc.returncode or not refs:
+        raise SystemExit(f"bench: valgrind failed:\n{proc.stderr[-2000:]}")
+    return int(refs[-1].split()[-1].replace(",", "")), proc.stdout
+
+
+def bench_sweepcount() -> None:
+    """The sweep's jobs' instructions per robot-second, start-up and floors aside: every
+    bundled maze file x seed 0 x the three followers in one process (each maze's floor
+    kept, as a worker does), less the same process running only its warm-up job."""
+    print("== the sweep's jobs, seed 0 x 3 followers x mazes/, one process, under valgrind ==")
+    if shutil.which("valgrind") is None:
+        print("valgrind not found (apt-get install valgrind): skipped")
+        return
+    warm, _ = _instructions(_SWEEP_CHILD, "0", str(ROOT / "mazes"))
+    whole, out = _instructions(_SWEEP_CHILD, "1", str(ROOT / "mazes"))
+    line = [ln for ln in out.splitlines() if ln.startswith("ROBOT_S ")][-1].split()
+    robot_s, runs = float(line[1]), int(line[2])
+    jobs = whole - warm
+    print(
+        f"{runs} runs, {robot_s:.0f} robot-s: {jobs / 1e9:.2f} G instructions, "
+        f"{jobs / robot_s / 1e6:.2f} M per robot-second"
+    )
+
+
 def _cpu_s() -> float:
     """CPU seconds of this process and its waited-for children so far."""
     me, kids = (
@@ -851,6 +903,8 @@ def main() -> None:
         bench_sweep(1 if args.quick else repeat)
     if "batchcount" in parts:
         bench_batchcount()
+    if "sweepcount" in parts:
+        bench_sweepcount()
     if "scaling" in parts:
         bench_scaling(args.quick)
     if "validate" in parts:
