@@ -36,9 +36,10 @@
   status, peak RSS.
 - ``batch``: ``batch`` throughput over the bundled mazes (robot-seconds per wall second,
   and per CPU second of the workers and the parent) with 1 and 2 workers.
-- ``sweep``: the README's sweep as a user runs it (``linefollow-sim batch mazes/ --seeds 16
-  --set controller.follower=pid,bangbang,paper --workers 2``, the circuit too: 576 runs),
-  whole process: robot-seconds per wall second and per CPU second.
+- ``sweep``: the bundled mazes' sweep (docs/robustness.md's) as a user runs it
+  (``linefollow-sim batch mazes/ --seeds 16 --set controller.follower=pid,bangbang,paper
+  --workers 2``, the circuit too: 576 runs), whole process: robot-seconds per wall second
+  and per CPU second.
 - ``batchcount``: the same batch with 2 workers under valgrind (cachegrind, the workers
   traced): instructions of the parent and its workers together, and per robot-second
   (load-independent, where the wall-clock rates above move with the machine's load).
@@ -618,11 +619,11 @@ def bench_batch(seeds: int) -> None:
 
 
 def bench_sweep(repeat: int) -> None:
-    """The README's sweep, whole process: every bundled maze file (the circuit too) x
-    seeds 0-15 x the three followers, 2 workers."""
+    """The bundled mazes' sweep (docs/robustness.md's), whole process: every bundled maze
+    file (the circuit too) x seeds 0-15 x the three followers, 2 workers."""
     cmd = [sys.executable, "-m", "linefollow_sim", "batch", str(ROOT / "mazes"), "--seeds"]
     cmd += ["16", "--set", "controller.follower=pid,bangbang,paper", "--workers", "2"]
-    print("== the README's sweep: mazes/ x 16 seeds x 3 followers, 2 workers, whole process ==")
+    print("== the bundled sweep: mazes/ x 16 seeds x 3 followers, 2 workers, whole process ==")
     best = None
     for _ in range(repeat):
         with tempfile.TemporaryDirectory() as tmp:
