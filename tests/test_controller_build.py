@@ -145,7 +145,7 @@ PHASES = (
 INSTANCE_DEFAULTS = (
     {("LineAxis", "SKIP_M"), ("RaceNavigator", "name")}
     | {(f"{p}Phase", "name") for p in PHASES}
-    | {("RacePhase", "name")}
+    | {("RacePhase", a) for a in ("name", "BACK_DUTY", "SWEEP_DUTY", "SWEEP_RAD")}
 )
 
 

@@ -156,7 +156,7 @@ def test_side_markers_are_outer_sensors_dark_apart_from_the_line():
 def test_the_race_modules_learn_from_the_firmware_side_only():
     """The course, the profile and the position come from odometry and the array's mask:
     the race modules import math, array and the controller package, nothing of the
-    simulator (typing's names only for mypy, under TYPE_CHECKING)."""
+    simulator."""
     for module in (race_module, profile_module):
         built = Path(module.__file__)  # the source, or the compiled build beside it
         tree = ast.parse((built.parent / (built.name.split(".")[0] + ".py")).read_text())
@@ -165,7 +165,7 @@ def test_the_race_modules_learn_from_the_firmware_side_only():
                 assert [a.name for a in node.names] == ["math"]
             elif isinstance(node, ast.ImportFrom):
                 name = node.module or ""
-                assert name in ("array", "typing") or name.startswith("linefollow_sim.controller")
+                assert name == "array" or name.startswith("linefollow_sim.controller")
 
 
 def run_race(tmp_path: Path, track: Path, name: str, settings: str = "", robot: str = "") -> dict:
@@ -298,6 +298,6 @@ def test_a_back_up_that_finds_nothing_sweeps_left_then_right_before_giving_up():
         turns.append(1 if cmd[1] > cmd[0] else -1)
         m.odo.rotation_rad += 0.01 * turns[-1]
     assert turns[0] == 1 and -1 in turns  # left first, then right
-    assert m.odo.rotation_rad <= -race_module.RacePhase.SWEEP_RAD + 0.02  # as far right
+    assert m.odo.rotation_rad <= -phase.SWEEP_RAD + 0.02  # as far right
     assert max(turns[: turns.index(-1)]) == 1 and turns.index(-1) >= 99  # 1 rad left first
     assert "swept" in m.failed and phase.sweeps == 1

@@ -35,10 +35,6 @@ from linefollow_sim.controller.mission.race_profile import (
 )
 from linefollow_sim.controller.navigation import Navigator
 
-TYPE_CHECKING = False  # (typing's, which MicroPython lacks: True for mypy only)
-if TYPE_CHECKING:
-    from typing import ClassVar
-
 LEARN, PROFILE, FIXED = "learn", "profile", "fixed"
 # At full duty the outer wheel cannot speed up to steer: the base gives way by this share
 # of the steering (all of it steers hard and slows the robot; none, half the steering).
@@ -60,13 +56,12 @@ class RaceNavigator(Navigator):
 class RacePhase(Phase):
     name = "race"
 
-    # (ClassVar: the compiled build keeps them on the class, read through it too.)
-    BACK_DUTY: "ClassVar[float]" = 0.3  # backing up to the line: slow and straight
+    BACK_DUTY = 0.3  # backing up to the line: slow and straight
     # Turning in place to look for the line after a back-up found nothing:
-    SWEEP_DUTY: "ClassVar[float]" = 0.25
+    SWEEP_DUTY = 0.25
     # How far either way the sweep turns: past it, a line found would be rejoined the
     # wrong way round more often than not (the robot was heading along it when it lost it).
-    SWEEP_RAD: "ClassVar[float]" = 1.0
+    SWEEP_RAD = 1.0
 
     def __init__(self) -> None:
         self.lost_at: float | None = None  # distance where the array last lost the line
