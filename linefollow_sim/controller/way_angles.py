@@ -29,6 +29,7 @@ it leaves the right-angle firmware's bytecode as it was (docs/mapping.md).
 
 import math
 
+from linefollow_sim.controller.line_sensor import dark_runs
 from linefollow_sim.controller.vocab import BACK, STOP_HERE, STRAIGHT
 
 
@@ -367,19 +368,11 @@ def centre_run(mask: int, count: int, from_left: bool) -> float | None:
     mid = 0.5 * (count - 1)
     best = None
     best_d = 0.0
-    i = 0
-    while i < count:
-        if mask >> i & 1:
-            j = i
-            while j + 1 < count and mask >> (j + 1) & 1:
-                j += 1
-            c = 0.5 * (i + j)
-            d = abs(c - mid)
-            if best is None or d < best_d or d == best_d and not from_left:
-                best, best_d = c, d
-            i = j + 1
-        else:
-            i += 1
+    for i, j in dark_runs(mask, count):
+        c = 0.5 * (i + j)
+        d = abs(c - mid)
+        if best is None or d < best_d or d == best_d and not from_left:
+            best, best_d = c, d
     return best
 
 
