@@ -73,7 +73,8 @@ class RaceJudge:
         # middle sensor is over tape, so the off-track check usually stops at its first.
         offsets = list(sensor_offsets)
         mid = (len(offsets) - 1) / 2
-        self._offsets = sorted(offsets, key=lambda o: abs(offsets.index(o) - mid))
+        order = sorted(range(len(offsets)), key=lambda i: abs(i - mid))
+        self._offsets = [offsets[i] for i in order]
         cov = np.ascontiguousarray(floor.coverage)
         self._cov = cov.data.cast("B")  # flat, a Python int per item
         self._cov_shape = (int(cov.shape[0]), int(cov.shape[1]))
