@@ -22,7 +22,7 @@ point (:func:`~linefollow_sim.controller.mission.events.decide`).
 
 import math
 
-from linefollow_sim.controller.contract import STOP, Command
+from linefollow_sim.controller.contract import STOP
 from linefollow_sim.controller.mission.events import decide
 from linefollow_sim.controller.mission.phase import Phase
 from linefollow_sim.controller.vocab import EXPLORE, LEFT, RIGHT, RUNNING, STRAIGHT
@@ -38,9 +38,7 @@ FEED_BEFORE_M = 0.03  # a right-angle crossing read on by angle: its changes fro
 AXIS_TOLERANCE_RAD = math.radians(5.0)  # a way this close to an axis is a right-angle way
 
 
-def begin_if_split(
-    m, follow, t: float, s: float, mask: int, offset: float | None
-) -> Command | None:  # noqa: ANN001, E501
+def begin_if_split(m, follow, t: float, s: float, mask: int, offset: float | None) -> tuple | None:  # noqa: ANN001, E501
     """Hand over to the angled crossing (made the first time) if the follow phase's dark
     runs show an angled junction; else None (the follower goes on)."""
     split_s = follow.split_s
@@ -224,7 +222,7 @@ def read_on(m, t: float, s: float, begin_s: float, mask: int, offset: float | No
 
 def _begin(
     m, follow, t: float, s: float, began: float, mask: int, offset: float | None, feed_s: float
-) -> Command:  # noqa: ANN001, E501
+) -> tuple:  # noqa: ANN001, E501
     if follow.angled is None:
         follow.angled = AngledCrossingPhase(m)
         m._phases[follow.angled.name] = follow.angled

@@ -228,7 +228,7 @@ class ContestPhase(Phase):
         right_end = m.outer_sensors ^ 1
         return mask == full or mask == full ^ 1 or mask == full ^ right_end
 
-    def step(self, m, t: float, s: float, mask: int, offset) -> Command:  # noqa: ANN001
+    def step(self, m, t: float, s: float, mask: int, offset) -> tuple:  # noqa: ANN001
         c = m.p.contest
         odo = m.odo
         box = self.box
@@ -291,7 +291,7 @@ class ContestPhase(Phase):
         left, right = m.follower.command(pos, t, odo)
         return Command(left, right)
 
-    def _on_bar(self, m, s: float, mask: int) -> Command:  # noqa: ANN001
+    def _on_bar(self, m, s: float, mask: int) -> tuple:  # noqa: ANN001
         """The whole array dark (a bar across the line, or a filled box): hold the heading."""
         c = m.p.contest
         box = self.box
@@ -310,7 +310,7 @@ class ContestPhase(Phase):
             self.stop_at = dark_from + lead
         return m.hold_axis(c.duty)
 
-    def _on_gap(self, m, s: float) -> Command:  # noqa: ANN001
+    def _on_gap(self, m, s: float) -> tuple:  # noqa: ANN001
         """No tape near the line's last position: a gap bridged on the heading held, the
         line's end in a stop box, a stub taken (backed out of), or the line lost."""
         c = m.p.contest
@@ -334,7 +334,7 @@ class ContestPhase(Phase):
             return m.fail("lost the line: no tape for " + str(round(c.gap_m * 100, 1)) + " cm")
         return m.hold_axis(c.duty)
 
-    def _back_out(self, m, s: float, mask: int) -> Command | None:  # noqa: ANN001
+    def _back_out(self, m, s: float, mask: int) -> tuple | None:  # noqa: ANN001
         """A tick of backing out of a stub (:mod:`.stub_back_out`); None when back on the
         line, which is then followed afresh."""
         out = self.out
@@ -364,7 +364,7 @@ class ContestPhase(Phase):
         else:
             self.stop_at = centre - STOPPING_M
 
-    def _back_to_centre(self, m) -> Command:  # noqa: ANN001
+    def _back_to_centre(self, m) -> tuple:  # noqa: ANN001
         """Stop, then reverse on the heading held to the stop box's centre."""
         box = self.box
         if not box.moving_back:
