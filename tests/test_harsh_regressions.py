@@ -66,16 +66,20 @@ def _harsh_robot() -> RobotParams:
     return dataclasses.replace(r, motor=motor, ir=dataclasses.replace(r.ir, noise_counts=30.0))
 
 
-def test_comb_12cm_paper_seed_11_harsh_maps_the_maze():
-    # Was `lost` at T3-D3's tape end (the blip above), 47 s in, after the end-zone probe.
-    maze = load_maze(ROOT / "mazes" / "comb_12cm.toml")
+def _harsh_paper_report(maze_file: str, seed: int) -> dict:
+    """The report of the paper follower's run on a bundled maze, harsh settings."""
     spec = RunSpec(
-        maze,
+        load_maze(ROOT / "mazes" / maze_file),
         robot=_harsh_robot(),
-        seed=11,
+        seed=seed,
         firmware=FirmwareSpec(params=MissionParams(follower="paper")),
     )
-    report = build_report(simulate(spec))
+    return build_report(simulate(spec))
+
+
+def test_comb_12cm_paper_seed_11_harsh_maps_the_maze():
+    # Was `lost` at T3-D3's tape end (the blip above), 47 s in, after the end-zone probe.
+    report = _harsh_paper_report("comb_12cm.toml", 11)
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"]
 
@@ -126,14 +130,7 @@ def test_paper_fig2_curved_paper_seed_4_harsh_reads_the_end_zone_in_the_fast_run
     # Was `lost` in the fast run: braked for a pivot on the end zone's edge, the crossing
     # ended a millimetre after it began, and the zone's dark was read as a T (straight,
     # right) 1.5 cm in: past the plan's last point without an end zone.
-    maze = load_maze(ROOT / "mazes" / "paper_fig2_curved.toml")
-    spec = RunSpec(
-        maze,
-        robot=_harsh_robot(),
-        seed=4,
-        firmware=FirmwareSpec(params=MissionParams(follower="paper")),
-    )
-    report = build_report(simulate(spec))
+    report = _harsh_paper_report("paper_fig2_curved.toml", 4)
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"]
     assert report["fast_run"]["stopped_in_end_zone"]
