@@ -414,16 +414,23 @@ def bench_instructions() -> None:
             print(f"whole run --no-png, {name:<24} {count / 1e9:>6.2f} G instructions", flush=True)
 
 
-def _valgrind_count(argv: list[str]) -> tuple[int, int]:
-    """(instructions, TICKS printed) of ``python argv`` under cachegrind."""
+def _valgrind_run(argv: list[str], expect: str) -> tuple[int, str]:
+    """(instructions, stdout) of ``python argv`` under cachegrind; its stdout must hold a
+    line starting with ``expect`` (the child's figure)."""
     cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null"]
     env = dict(os.environ, **VALGRIND_ENV)
     proc = subprocess.run(cmd + [sys.executable, *argv], capture_output=True, text=True, env=env)
     refs = [ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln]
-    ticks = [ln for ln in proc.stdout.splitlines() if ln.startswith("TICKS ")]
-    if not refs or not ticks:
+    if not refs or not any(ln.startswith(expect) for ln in proc.stdout.splitlines()):
         raise SystemExit(f"bench: valgrind failed:\n{proc.stderr[-2000:]}")
-    return int(refs[-1].split()[-1].replace(",", "")), int(ticks[-1][6:])
+    return int(refs[-1].split()[-1].replace(",", "")), proc.stdout
+
+
+def _valgrind_count(argv: list[str]) -> tuple[int, int]:
+    """(instructions, TICKS printed) of ``python argv`` under cachegrind."""
+    count, out = _valgrind_run(argv, "TICKS ")
+    ticks = [ln for ln in out.splitlines() if ln.startswith("TICKS ")]
+    return count, int(ticks[-1][6:])
 
 
 def bench_glue() -> None:
@@ -702,19 +709,6 @@ print("ROBOT_S", sum(float(r.get("sim_time_s") or 0) for r in rows), len(rows))
 """
 
 
-def _instructions(code: str, *args: str) -> tuple[int, str]:
-    """(instructions, stdout) of ``python -c code args`` under valgrind (cachegrind)."""
-    cmd = ["valgrind", "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null"]
-    env = dict(os.environ, **VALGRIND_ENV)
-    proc = subprocess.run(
-        [*cmd, sys.executable, "-c", code, *args], capture_output=True, text=True, env=env
-    )
-    refs = [ln for ln in proc.stderr.splitlines() if "I   refs:" in ln or "I refs:" in ln]
-    if proc.returncode or not refs:
-        raise SystemExit(f"bench: valgrind failed:\n{proc.stderr[-2000:]}")
-    return int(refs[-1].split()[-1].replace(",", "")), proc.stdout
-
-
 def bench_sweepcount() -> None:
     """The sweep's jobs' instructions per robot-second, start-up and floors aside: every
     bundled maze file x seed 0 x the three followers in one process (each maze's floor
@@ -723,8 +717,8 @@ def bench_sweepcount() -> None:
     if shutil.which("valgrind") is None:
         print("valgrind not found (apt-get install valgrind): skipped")
         return
-    warm, _ = _instructions(_SWEEP_CHILD, "0", str(ROOT / "mazes"))
-    whole, out = _instructions(_SWEEP_CHILD, "1", str(ROOT / "mazes"))
+    warm, _ = _valgrind_run(["-c", _SWEEP_CHILD, "0", str(ROOT / "mazes")], "ROBOT_S ")
+    whole, out = _valgrind_run(["-c", _SWEEP_CHILD, "1", str(ROOT / "mazes")], "ROBOT_S ")
     line = [ln for ln in out.splitlines() if ln.startswith("ROBOT_S ")][-1].split()
     robot_s, runs = float(line[1]), int(line[2])
     jobs = whole - warm
