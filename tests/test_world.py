@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+import gc
 import math
+import weakref
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from linefollow_sim.robot.params import ChassisParams, MotorParams, RobotParams, WheelParams
-from linefollow_sim.robot.world import World
+from linefollow_sim.robot.world import World, tick_core_available
 from linefollow_sim.track import load_maze
 from linefollow_sim.track.raster import rasterise
 from tests.conftest import MAZES, exact_robot
@@ -143,3 +145,22 @@ def test_params_reject_nonsense():
     assert replace(RobotParams().motor, speed_mismatch=0.0).no_load_speeds_radps()[
         0
     ] == pytest.approx(720 * 2 * math.pi / 60)
+
+
+@pytest.mark.parametrize("core", ["python"] + (["compiled"] if tick_core_available() else []))
+def test_a_world_is_freed_when_its_last_reference_goes(floor, core):
+    # No reference cycle through the world (a bound method of its own kept on it was
+    # one): its floor's blur is freed when the run lets it go, not at a full collection.
+    world = World(
+        RobotParams(), floor, (0.0, 0.0, math.pi / 2), np.random.default_rng(0), core=core
+    )
+    world.drive(4, 0.3, 0.3)
+    gone = weakref.ref(world)
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        del world
+        assert gone() is None
+    finally:
+        if was:
+            gc.enable()

@@ -151,7 +151,9 @@ class World:
             self.core = PYTHON_CORE  # the C core needs Chipmunk's own functions
         self._core = self._compiled_core() if self.core == COMPILED_CORE else None
         if self._core is not None:
-            self.advance = self._advance_compiled  # type: ignore[method-assign]
+            # The core's own bound methods, never the world's: a bound method of the world
+            # kept on it is a reference cycle, and the world (its floor's blur: 25 MB on an
+            # 8x8 maze) would then outlive its run until a full collection.
             self.sense = self._core.sense  # type: ignore[method-assign]
             self._core.set_frame_type(Frame)
             self.sense_frame = self._core.frame  # type: ignore[method-assign]
@@ -250,6 +252,9 @@ class World:
 
         Lookups are hoisted out of the loop: this is the simulator's innermost loop.
         """
+        if self._core is not None:
+            self._advance_compiled(n_steps)
+            return
         b, sp, get_vel, get_angle, get_omega, set_force, set_torque, space_step = self._kernels
         left, right = self.left.step, self.right.step
         (dl, dr), dt = self._duties(), self.dt_s
