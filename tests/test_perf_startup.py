@@ -6,9 +6,12 @@ tests imported)."""
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
+
+import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 HEAVY = ("cv2", "networkx", "matplotlib", "linefollow_sim.track.generate")
@@ -96,3 +99,37 @@ def test_the_script_keeps_a_bad_inputs_status(tmp_path: Path) -> None:
     )
     assert proc.returncode == 2
     assert "none.toml" in proc.stderr
+
+
+# The script's process set-up, with the command line stubbed: what it sees on entry.
+_SETUP_CHILD = r"""
+import gc, os, sys, types
+stub = types.ModuleType("linefollow_sim.cli")
+stub.entry = lambda: print("SEEN", os.environ.get("OPENBLAS_NUM_THREADS"), "numpy" in sys.modules)
+sys.modules["linefollow_sim.cli"] = stub
+from linefollow_sim.__main__ import main
+main()
+"""
+
+
+@pytest.mark.parametrize(("given", "seen"), [(None, "1"), ("2", "2")])
+def test_the_script_keeps_numpy_to_one_blas_thread_unless_told(given, seen) -> None:
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    if given is not None:
+        env["OPENBLAS_NUM_THREADS"] = given
+    proc = subprocess.run(
+        [sys.executable, "-c", _SETUP_CHILD], capture_output=True, text=True, env=env, timeout=60
+    )
+    # Set before numpy's first import (OpenBLAS reads it once, as it loads).
+    assert proc.stdout.split() == ["SEEN", seen, "False"], proc.stderr
+
+
+def test_a_command_runs_with_the_imports_frozen_out_of_the_collectors_sight() -> None:
+    child = (
+        "import gc, sys\nfrom linefollow_sim import cli\n"
+        "cli._dispatch = lambda args: print('GC', gc.get_freeze_count() > 10000, "
+        "gc.get_threshold()[0]) or 0\nsys.argv = ['linefollow-sim', 'check', 'x.toml']\n"
+        "cli.entry()\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, timeout=60)
+    assert proc.stdout.split() == ["GC", "True", "10000"], proc.stderr

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
 import os
 import sys
 import warnings
@@ -121,6 +122,17 @@ def _dispatch(args: argparse.Namespace) -> int:
 _NORMAL_EXIT = frozenset({"batch"})
 
 
+def _collect_less() -> None:
+    """The collector tuned for a command's process: what the imports made (modules,
+    classes, functions: some 27,000 objects, alive to the end) frozen out of its sight, so
+    no collection walks them again, and a young generation of 10,000 objects instead of
+    700: a run's loop makes no cyclic garbage (its frames and commands are freed by their
+    counts), only the log's rows, which live until their chunk is packed. An 8x8 run's
+    collections: 141 young, 13 middle and 1 full (32-58 ms) become 57 and 5 (20-28 ms)."""
+    gc.freeze()
+    gc.set_threshold(10_000, 10, 10)
+
+
 def entry() -> None:
     """The ``linefollow-sim`` script: :func:`main`, then, once stdout and stderr are
     flushed, the process ends at once (``os._exit``, the exit status kept): the
@@ -128,6 +140,7 @@ def entry() -> None:
     Every file a command writes is closed before it returns."""
     warnings.showwarning = _show_warning
     args = parser().parse_args()  # --help, --version, a usage error: SystemExit as usual
+    _collect_less()
     code = _dispatch(args)
     if args.command in _NORMAL_EXIT:
         sys.exit(code)
