@@ -149,3 +149,24 @@ def test_run_sets_single_parameters_and_refuses_a_list_or_a_bad_key(tmp_path, ca
     assert "run takes one value" in capsys.readouterr().err
     assert main(argv + ["--set", "robot.motor.nope=1"]) == 2
     assert "unknown parameter 'nope'" in capsys.readouterr().err
+
+
+def _commands(p) -> set[str]:
+    import argparse
+
+    (sub,) = [a for a in p._actions if isinstance(a, argparse._SubParsersAction)]
+    return set(sub.choices)
+
+
+def test_a_command_line_builds_only_its_commands_parser_and_parses_the_same():
+    from linefollow_sim.cli import COMMANDS, parser
+
+    assert _commands(parser([])) == set(COMMANDS)  # --help lists them all
+    assert _commands(parser(["nonsense"])) == set(COMMANDS)  # and so does the usage error
+    for argv in (
+        ["run", "mazes/corners.toml", "--seed", "3", "--no-png", "--out", "o"],
+        ["batch", "mazes/corners.toml", "--seeds", "4", "--out", "o"],
+        ["check", "mazes/corners.toml"],
+    ):
+        assert _commands(parser(argv)) == {argv[0]}
+        assert parser(argv).parse_args(argv) == parser([]).parse_args(argv)

@@ -63,24 +63,35 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n(`{self.prog} --help` lists the options)\n")
 
 
-def parser() -> argparse.ArgumentParser:
+# Each command's arguments, added to the parser by its module.
+_ADD = {
+    "run": run.add_run,
+    "rerun": run.add_rerun,
+    "calibrate": section_v.add_calibrate,
+    "distance-table": section_v.add_distance_table,
+    "generate": tools.add_generate,
+    "batch": tools.add_batch,
+    "check": maze_tools.add_check,
+    "show": maze_tools.add_show,
+    "import": track_io.add_import,
+    "export": track_io.add_export,
+    "params": params_cmd.add_params,
+}
+
+
+def parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The command line's parser. Given the arguments and their first names a command,
+    only that command's arguments are added (all eleven cost a run 8 ms); otherwise
+    (``--help``, ``--version``, a usage error) every command's."""
     p = _Parser(
         prog="linefollow-sim",
         description="Simulate a line-maze robot (Sakib et al.'s algorithms) in 2D physics.",
     )
     p.add_argument("--version", action=_VersionAction, nargs=0, help="show the version and exit")
     sub = p.add_subparsers(dest="command", required=True)
-    run.add_run(sub)
-    run.add_rerun(sub)
-    section_v.add_calibrate(sub)
-    section_v.add_distance_table(sub)
-    tools.add_generate(sub)
-    tools.add_batch(sub)
-    maze_tools.add_check(sub)
-    maze_tools.add_show(sub)
-    track_io.add_import(sub)
-    track_io.add_export(sub)
-    params_cmd.add_params(sub)
+    first = argv[0] if argv else None
+    for name in (first,) if first in _ADD else _ADD:
+        _ADD[name](sub)
     return p
 
 
@@ -97,7 +108,8 @@ def _show_warning(
 
 def main(argv: list[str] | None = None) -> int:
     warnings.showwarning = _show_warning
-    return _dispatch(parser().parse_args(argv))
+    args = sys.argv[1:] if argv is None else argv
+    return _dispatch(parser(args).parse_args(args))
 
 
 def _dispatch(args: argparse.Namespace) -> int:
@@ -139,7 +151,8 @@ def entry() -> None:
     interpreter's shutdown (freeing every object, about 0.05 s) does nothing a run needs.
     Every file a command writes is closed before it returns."""
     warnings.showwarning = _show_warning
-    args = parser().parse_args()  # --help, --version, a usage error: SystemExit as usual
+    argv = sys.argv[1:]
+    args = parser(argv).parse_args(argv)  # --help, --version, a usage error: SystemExit
     _collect_less()
     code = _dispatch(args)
     if args.command in _NORMAL_EXIT:
