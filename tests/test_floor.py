@@ -142,3 +142,30 @@ def test_reflectance_mixes_floor_and_tape_by_coverage():
     value = floor.reflectance_at(edge_x, 0.15)
     assert maze.tape_reflectance < value < maze.floor_reflectance
     assert floor.image.dtype == np.float32 and floor.coverage.dtype == np.uint8
+
+
+def _whole_rows_blur(floor, sigma_m: float) -> np.ndarray:
+    """The blur strip by strip over whole rows (the pieces the tape reaches switched off)."""
+    import linefollow_sim.track.raster as raster
+
+    keep = raster._bare_blur
+    raster._bare_blur = lambda *args: None
+    try:
+        return floor.blurred(sigma_m)
+    finally:
+        raster._bare_blur = keep
+
+
+@pytest.mark.parametrize("name", ["corners", "paper_fig2_curved", "tree_deep", "grid_12cm"])
+@pytest.mark.parametrize("sigma_mm", [0.5, 2.0, 3.0])
+def test_blurring_only_where_the_tape_reaches_gives_the_whole_rows_bits(name, sigma_mm):
+    from linefollow_sim.track.raster import sensor_floor
+
+    maze = load_maze(MAZES / f"{name}.toml")
+    floor = rasterise(maze)
+    whole = _whole_rows_blur(floor, sigma_mm / 1000)
+    assert np.array_equal(floor.blurred(sigma_mm / 1000), whole)
+    assert np.array_equal(sensor_floor(maze, sigma_mm / 1000).seen, whole)
+    # and it is a blur: bare floor far from the tape, the tape's centre dark
+    assert whole[0, 0] == pytest.approx(floor.floor_reflectance, abs=1e-6)
+    assert whole.min() < floor.floor_reflectance / 2

@@ -134,9 +134,13 @@ class Floor:
 
         sigma_px = sigma_m / self.resolution_m
         pad = self._pad(sigma_px)
+        bare = None if imperfect else _bare_blur(self.coverage.shape[1], sigma_px, pad, lo)
         for r0 in starts:
             r1 = min(rows, r0 + strip)
             a, b = max(0, r0 - pad), min(rows, r1 + pad)
+            if bare is not None:
+                _blur_reached(self.coverage, out, (a, r0, r1, b), sigma_px, pad, (lo, k, bare))
+                continue
             part = self._reflectance_rows(a, b, lo, k)
             blurred = cv2.GaussianBlur(
                 part, (0, 0), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_REPLICATE
@@ -202,6 +206,63 @@ class Floor:
             d = np.hypot(xs[None, c0:c1] - p.x_m, ys[r0:r1, None] - p.y_m)
             edge = 0.2 * p.r_m  # soft rim
             out[r0:r1, c0:c1] += p.delta * np.clip((p.r_m - d) / edge, 0.0, 1.0)
+
+
+def _bare_blur(cols: int, sigma_px: float, pad: int, lo: np.float32) -> np.ndarray:
+    """A row of the blur of bare floor (reflectance ``lo`` everywhere), per column: what
+    the blur gives every pixel out of the tape's reach. Per column, not one value: the
+    last columns of a row are summed by OpenCV's scalar code, one bit off its vector code's."""
+    import cv2
+
+    flat = np.full((2 * pad + 1, cols), lo, dtype=np.float32)
+    blurred = cv2.GaussianBlur(
+        flat, (0, 0), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_REPLICATE
+    )
+    return blurred[pad].copy()
+
+
+# Columns of bare floor kept on either side of a blurred piece beyond the kernel's reach:
+# OpenCV's scalar code sums a row's last few columns (fewer than 32 at any vector width),
+# which then fall outside what is kept.
+_SPAN_MARGIN = 32
+
+
+def _blur_reached(
+    coverage: np.ndarray,
+    out: np.ndarray,
+    rows: tuple[int, int, int, int],
+    sigma_px: float,
+    pad: int,
+    floor: tuple[np.float32, np.float32, np.ndarray],
+) -> None:
+    """Rows r0..r1 of :meth:`Floor.blurred` on a plain floor, ``rows`` = (a, r0, r1, b)
+    with a..b the rows the kernel reads: bare floor's blur (``floor`` = (lo, k, bare row))
+    everywhere, then the blur of each run of columns the tape reaches (its reach and a
+    margin each side), the same bits as a blur of whole rows at a fraction of the work
+    (an 8x8 maze's floor: 48 %). The strip's coverage is copied first: ``out`` may hold
+    it in its own bytes (:func:`sensor_floor`)."""
+    import cv2
+
+    a, r0, r1, b = rows
+    lo, k, bare = floor
+    cov = coverage[a:b].copy()
+    cols = cov.shape[1]
+    out[r0:r1] = bare
+    used = np.flatnonzero(cov.any(axis=0))
+    if used.size == 0:
+        return
+    reach = pad + max(pad, _SPAN_MARGIN)  # from a tape column to the input a piece needs
+    gaps = np.flatnonzero(np.diff(used) > 2 * reach)
+    for s, e in zip(np.r_[used[0], used[gaps + 1]], np.r_[used[gaps], used[-1]] + 1):
+        s0, e0 = max(0, int(s) - pad), min(cols, int(e) + pad)  # the columns tape reaches
+        s1, e1 = max(0, s0 - reach + pad), min(cols, e0 + reach - pad)
+        part = cov[:, s1:e1].astype(np.float32)
+        part *= k
+        part += lo
+        blurred = cv2.GaussianBlur(
+            part, (0, 0), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_REPLICATE
+        )
+        out[r0:r1, s0:e0] = blurred[r0 - a : r1 - a, s0 - s1 : e0 - s1]
 
 
 def raster_size(
