@@ -291,11 +291,18 @@ def bench_startup(repeat: int) -> None:
             refs = [ln for ln in proc.stderr.splitlines() if "refs:" in ln]
             count = int(refs[-1].split()[-1].replace(",", "")) if refs else 0
             print(f"{'python -c ' + repr(code):<52} {count / 1e9:>6.3f} G instructions (valgrind)")
+    # The child as the script sets its process up (numpy's OpenBLAS to one thread).
+    env = dict(os.environ, OPENBLAS_NUM_THREADS=os.environ.get("OPENBLAS_NUM_THREADS", "1"))
+    # The floor under the start-up: the interpreter and the libraries a mapping run needs
+    # (numpy, pymunk, OpenCV for the blur, networkx for the grading), nothing of ours.
+    libs = "import numpy, pymunk, cv2, networkx"
+    wall, cpu = min(_measured([sys.executable, "-c", libs], env=env)[:2] for _ in range(repeat))
+    print(f"{'python -c ' + repr(libs):<52} {wall:.3f} s wall, {cpu:.3f} CPU s (whole process)")
     for maze in ("paper_fig2.toml", "corners.toml"):
         runs = []
         for _ in range(repeat):
             _, cpu, _, text = _measured(
-                [sys.executable, "-c", _FIRST_TICK, str(ROOT / "mazes" / maze)]
+                [sys.executable, "-c", _FIRST_TICK, str(ROOT / "mazes" / maze)], env=env
             )
             imports, first = (float(v) for v in text.split()[-2:])
             runs.append((cpu, imports, first))
