@@ -9,6 +9,7 @@ the point of the k-th exploration event.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from linefollow_sim.track.model import Maze
 
@@ -28,8 +29,31 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
     the edges are the maze's, and every map point lies within ``tolerance_m`` of its maze
     point (the goal: of the end-zone square), in the maze's frame.
     """
-    events = [e for e in grading["events"] if e["stage"] in ("explore", "return")]
     points = mapping["point"]
+    matches, problems = _match_points(maze, points, grading)
+    errors = _placement(maze, mapping, matches, tolerance_m, problems)
+    _check_points_and_edges(maze, points, matches, problems)
+    import networkx as nx  # here only: a run that maps nothing never imports it
+
+    plan_true_m, path_optimal = _plan_on_the_maze(nx, maze, mapping, matches)
+    nx_length = _robot_graph_shortest_m(nx, mapping)
+    return {
+        "matches": {str(k): v for k, v in matches.items()},
+        "networkx_shortest_cm": round(nx_length * 100, 3) if nx_length is not None else None,
+        "max_point_error_cm": round(max(errors) * 100, 3) if errors else None,
+        "map_correct": not problems,
+        "problems": problems,
+        "path_optimal": path_optimal,
+        "plan_true_length_cm": round(plan_true_m * 100, 3) if plan_true_m is not None else None,
+        "shortest_path_cm": round(maze.shortest_path_length_m() * 100, 3),
+    }
+
+
+def _match_points(
+    maze: Maze, points: list[int], grading: dict
+) -> tuple[dict[int, str | None], list[str]]:
+    """Each map point's maze point (None: it stood for none or several), and the problems."""
+    events = [e for e in grading["events"] if e["stage"] in ("explore", "return")]
     seen: dict[int, set[str | None]] = {0: {maze.start}}
     for k, pid in enumerate(points[1:]):
         truth = events[k]["point"] if k < len(events) else None
@@ -49,6 +73,18 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
     named = [n for n in matches.values() if n is not None]
     if len(set(named)) != len(named):
         problems.append("two map points are one maze point")
+    return matches, problems
+
+
+def _placement(
+    maze: Maze,
+    mapping: dict,
+    matches: dict[int, str | None],
+    tolerance_m: float,
+    problems: list[str],
+) -> list[float]:
+    """Each matched map point's distance from its maze point (m); those farther than
+    ``tolerance_m`` (the goal: from the end-zone square) added to ``problems``."""
     errors = []
     misplaced = []
     for pid, name in matches.items():
@@ -64,12 +100,21 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
             f"map points farther than {tolerance_m * 100:g} cm from the maze's: "
             + ", ".join(misplaced[:8])
         )
+    return errors
+
+
+def _check_points_and_edges(
+    maze: Maze, points: list[int], matches: dict[int, str | None], problems: list[str]
+) -> None:
+    """The maze points the map lacks, and whether its edges (consecutive Point-array
+    entries) are the maze's, added to ``problems``."""
     map_edges = set()
     for a, b in zip(points, points[1:]):
         if a != b:
             ma, mb = matches.get(a), matches.get(b)
             map_edges.add(frozenset((ma or f"?{a}", mb or f"?{b}")))
     true_edges = {frozenset(e) for e in maze.edges}
+    named = [n for n in matches.values() if n is not None]
     if set(named) != set(maze.points):
         missing = sorted(set(maze.points) - set(named))
         if missing:
@@ -77,46 +122,37 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
     if map_edges != true_edges:
         extra, missing_edges = len(map_edges - true_edges), len(true_edges - map_edges)
         problems.append(f"edges differ: {extra} extra, {missing_edges} missing")
-    map_correct = not problems
-    plan = mapping.get("plan") or {}
-    path = plan.get("path") or []
-    path_names = [matches.get(p) for p in path]
-    import networkx as nx  # here only: a run that maps nothing never imports it
 
+
+def _plan_on_the_maze(
+    nx: Any, maze: Maze, mapping: dict, matches: dict[int, str | None]
+) -> tuple[float | None, bool]:
+    """(the plan's length on the true maze, m, or None where it is not a maze path;
+    whether it runs start to goal as short as the maze's shortest path)."""
+    path = (mapping.get("plan") or {}).get("path") or []
+    names = [matches.get(p) for p in path]
     g = maze.graph()
-    path_optimal = False
-    plan_true_m = None
-    if (
-        path
-        and None not in path_names
-        and all(g.has_edge(a, b) for a, b in zip(path_names, path_names[1:]))
-    ):
-        plan_true_m = sum(g[a][b]["length_m"] for a, b in zip(path_names, path_names[1:]))
-        ends_right = path_names[0] == maze.start and path_names[-1] == maze.goal
-        shortest = nx.shortest_path_length(g, maze.start, maze.goal, weight="length_m")
-        path_optimal = ends_right and abs(plan_true_m - shortest) < 1e-9
-    # Section IV on the simulator side: the robot's adjacency list (read off its Point
-    # array) as a networkx graph with lengths from its coordinates; networkx's Dijkstra
-    # must find the length the robot's own planner found.
+    if not path or None in names or not all(g.has_edge(a, b) for a, b in zip(names, names[1:])):
+        return None, False
+    true_m = sum(g[a][b]["length_m"] for a, b in zip(names, names[1:]))
+    ends_right = names[0] == maze.start and names[-1] == maze.goal
+    shortest = nx.shortest_path_length(g, maze.start, maze.goal, weight="length_m")
+    return true_m, ends_right and abs(true_m - shortest) < 1e-9
+
+
+def _robot_graph_shortest_m(nx: Any, mapping: dict) -> float | None:
+    """Section IV on the simulator side: the robot's adjacency list (read off its Point
+    array) as a networkx graph with lengths from its coordinates; networkx's Dijkstra must
+    find the length the robot's own planner found (None: no goal on the map)."""
     robot_graph = nx.Graph()
     coords = mapping["coordinate"]
     for k, nbrs in mapping["adjacency"].items():
         for m in nbrs:
             a, b = int(k), int(m)
             robot_graph.add_edge(a, b, length_m=math.dist(coords[a], coords[b]))
-    nx_length = None
-    if mapping.get("goal") is not None and robot_graph.has_node(mapping["goal"]):
-        nx_length = nx.shortest_path_length(robot_graph, 0, mapping["goal"], weight="length_m")
-    return {
-        "matches": {str(k): v for k, v in matches.items()},
-        "networkx_shortest_cm": round(nx_length * 100, 3) if nx_length is not None else None,
-        "max_point_error_cm": round(max(errors) * 100, 3) if errors else None,
-        "map_correct": map_correct,
-        "problems": problems,
-        "path_optimal": path_optimal,
-        "plan_true_length_cm": round(plan_true_m * 100, 3) if plan_true_m is not None else None,
-        "shortest_path_cm": round(maze.shortest_path_length_m() * 100, 3),
-    }
+    if mapping.get("goal") is None or not robot_graph.has_node(mapping["goal"]):
+        return None
+    return float(nx.shortest_path_length(robot_graph, 0, mapping["goal"], weight="length_m"))
 
 
 def map_in_maze_frame(maze: Maze, mapping: dict) -> dict:
