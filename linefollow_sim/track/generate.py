@@ -35,94 +35,15 @@ def generate_mapping(
     :func:`add_curves`); with ``angles`` above 0, that share of its right angles taken
     out (lines at other angles, Y junctions, 45-degree branches: see
     :func:`linefollow_sim.track.angles.add_angles`), after the curves."""
-    if not 0.0 <= angles <= 1.0:
-        raise ValueError("angles must be a fraction between 0 and 1")
-    if cols < 2 or rows < 2:
-        raise ValueError("a generated maze needs at least 2 columns and 2 rows")
-    if cols > MAX_GRID or rows > MAX_GRID:
-        raise ValueError(f"a generated maze has at most {MAX_GRID} columns and rows")
-    if not 0.0 <= loops <= 1.0:
-        raise ValueError("loops must be a fraction between 0 and 1")
-    rng = random.Random(seed)
-    xs = [0.0]
-    for _ in range(cols - 1):
-        xs.append(xs[-1] + round(rng.uniform(min_gap_cm, max_gap_cm)))
-    ys = [0.0]
-    for _ in range(rows - 1):
-        ys.append(ys[-1] + round(rng.uniform(min_gap_cm, max_gap_cm)))
+    _check_sizes(cols, rows, loops, angles)
+    rng = random.Random(seed)  # one stream, drawn in this order: the mazes are its seed's
+    xs = _grid_lines(rng, cols, min_gap_cm, max_gap_cm)
+    ys = _grid_lines(rng, rows, min_gap_cm, max_gap_cm)
     nodes = [(i, j) for i in range(cols) for j in range(rows)]
-
-    def nbrs(n: tuple[int, int]) -> list[tuple[int, int]]:
-        i, j = n
-        return [
-            (a, b)
-            for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1))
-            if 0 <= a < cols and 0 <= b < rows
-        ]
-
-    # Random spanning tree (randomised depth-first search: long corridors, many dead ends).
-    start_node = (rng.randrange(cols), 0)
-    tree: set[frozenset] = set()
-    seen = {start_node}
-    stack = [start_node]
-    while stack:
-        n = stack[-1]
-        fresh = [m for m in nbrs(n) if m not in seen]
-        if not fresh:
-            stack.pop()
-            continue
-        m = rng.choice(fresh)
-        seen.add(m)
-        tree.add(frozenset((n, m)))
-        stack.append(m)
-    adj: dict[tuple[int, int], set[tuple[int, int]]] = {n: set() for n in nodes}
-    for e in tree:
-        a, b = tuple(e)
-        adj[a].add(b)
-        adj[b].add(a)
-    # The start: a dead end of the tree, on the bottom row if one is there; the goal: the
-    # dead end farthest from it along the tree. Loop edges never touch these two.
-    leaves = [n for n in nodes if len(adj[n]) == 1]
-    bottom = [n for n in leaves if n[1] == 0]
-    start = bottom[0] if bottom else leaves[0]
-    dist = {start: 0.0}
-    queue = deque([start])
-    while queue:
-        n = queue.popleft()
-        for m in adj[n]:
-            if m not in dist:
-                dist[m] = dist[n] + abs(xs[m[0]] - xs[n[0]]) + abs(ys[m[1]] - ys[n[1]])
-                queue.append(m)
-    goal = max((n for n in leaves if n != start), key=lambda n: dist[n])
-    others = sorted(
-        (
-            e
-            for e in {frozenset((n, m)) for n in nodes for m in nbrs(n)} - tree
-            if start not in e and goal not in e
-        ),
-        key=lambda e: sorted(e),
-    )
-    rng.shuffle(others)
-    for e in others[: round(loops * len(others))]:
-        a, b = tuple(e)
-        adj[a].add(b)
-        adj[b].add(a)
-
-    # Merge straight-through degree-2 nodes into one edge.
-    def straight(n: tuple[int, int]) -> bool:
-        if len(adj[n]) != 2 or n in (start, goal):
-            return False
-        a, b = adj[n]
-        return a[0] == b[0] == n[0] or a[1] == b[1] == n[1]
-
-    for n in nodes:
-        if straight(n):
-            a, b = adj[n]
-            adj[a].discard(n)
-            adj[b].discard(n)
-            adj[a].add(b)
-            adj[b].add(a)
-            adj[n] = set()
+    adj, tree = _spanning_tree(rng, cols, rows)
+    start, goal = _start_and_goal(adj, nodes, xs, ys)
+    _add_loops(rng, adj, tree, loops, (start, goal))
+    _merge_straight_through(adj, nodes, (start, goal))
     alive = [n for n in nodes if adj[n]]
     name = {n: f"P{n[0]}_{n[1]}" for n in alive}
     name[start], name[goal] = "S", "F"
@@ -147,6 +68,129 @@ def generate_mapping(
 
         data = add_angles(data, angles, seed)
     return data
+
+
+_Node = tuple[int, int]
+
+
+def _check_sizes(cols: int, rows: int, loops: float, angles: float) -> None:
+    if not 0.0 <= angles <= 1.0:
+        raise ValueError("angles must be a fraction between 0 and 1")
+    if cols < 2 or rows < 2:
+        raise ValueError("a generated maze needs at least 2 columns and 2 rows")
+    if cols > MAX_GRID or rows > MAX_GRID:
+        raise ValueError(f"a generated maze has at most {MAX_GRID} columns and rows")
+    if not 0.0 <= loops <= 1.0:
+        raise ValueError("loops must be a fraction between 0 and 1")
+
+
+def _grid_lines(rng: random.Random, n: int, min_gap_cm: float, max_gap_cm: float) -> list[float]:
+    """The ``n`` grid lines of one axis (cm from the first), gaps drawn between the bounds."""
+    at = [0.0]
+    for _ in range(n - 1):
+        at.append(at[-1] + round(rng.uniform(min_gap_cm, max_gap_cm)))
+    return at
+
+
+def _grid_neighbours(n: _Node, cols: int, rows: int) -> list[_Node]:
+    i, j = n
+    return [
+        (a, b)
+        for a, b in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1))
+        if 0 <= a < cols and 0 <= b < rows
+    ]
+
+
+def _spanning_tree(
+    rng: random.Random, cols: int, rows: int
+) -> tuple[dict[_Node, set[_Node]], set[frozenset]]:
+    """A random spanning tree of the grid (randomised depth-first search: long corridors,
+    many dead ends), from a random node of the bottom row: (adjacency, its edges)."""
+    start_node = (rng.randrange(cols), 0)
+    tree: set[frozenset] = set()
+    seen = {start_node}
+    stack = [start_node]
+    while stack:
+        n = stack[-1]
+        fresh = [m for m in _grid_neighbours(n, cols, rows) if m not in seen]
+        if not fresh:
+            stack.pop()
+            continue
+        m = rng.choice(fresh)
+        seen.add(m)
+        tree.add(frozenset((n, m)))
+        stack.append(m)
+    adj: dict[_Node, set[_Node]] = {(i, j): set() for i in range(cols) for j in range(rows)}
+    for e in tree:
+        a, b = tuple(e)
+        adj[a].add(b)
+        adj[b].add(a)
+    return adj, tree
+
+
+def _start_and_goal(
+    adj: dict[_Node, set[_Node]], nodes: list[_Node], xs: list[float], ys: list[float]
+) -> tuple[_Node, _Node]:
+    """The start: a dead end of the tree, on the bottom row if one is there; the goal: the
+    dead end farthest from it along the tree."""
+    leaves = [n for n in nodes if len(adj[n]) == 1]
+    bottom = [n for n in leaves if n[1] == 0]
+    start = bottom[0] if bottom else leaves[0]
+    dist = {start: 0.0}
+    queue = deque([start])
+    while queue:
+        n = queue.popleft()
+        for m in adj[n]:
+            if m not in dist:
+                dist[m] = dist[n] + abs(xs[m[0]] - xs[n[0]]) + abs(ys[m[1]] - ys[n[1]])
+                queue.append(m)
+    return start, max((n for n in leaves if n != start), key=lambda n: dist[n])
+
+
+def _add_loops(
+    rng: random.Random,
+    adj: dict[_Node, set[_Node]],
+    tree: set[frozenset],
+    loops: float,
+    ends: tuple[_Node, _Node],
+) -> None:
+    """That share of the grid's edges outside the tree added, none touching the start or
+    the goal (``ends``)."""
+    nodes = list(adj)
+    cols = 1 + max(n[0] for n in nodes)
+    rows = 1 + max(n[1] for n in nodes)
+    grid = {frozenset((n, m)) for n in nodes for m in _grid_neighbours(n, cols, rows)}
+    others = sorted(
+        (e for e in grid - tree if ends[0] not in e and ends[1] not in e),
+        key=lambda e: sorted(e),
+    )
+    rng.shuffle(others)
+    for e in others[: round(loops * len(others))]:
+        a, b = tuple(e)
+        adj[a].add(b)
+        adj[b].add(a)
+
+
+def _merge_straight_through(
+    adj: dict[_Node, set[_Node]], nodes: list[_Node], ends: tuple[_Node, _Node]
+) -> None:
+    """Each node with two ways straight through it (not the start or goal) merged into
+    one edge, in the nodes' order."""
+
+    def straight(n: _Node) -> bool:
+        if len(adj[n]) != 2 or n in ends:
+            return False
+        a, b = adj[n]
+        return a[0] == b[0] == n[0] or a[1] == b[1] == n[1]
+
+    for n in nodes:
+        if straight(n):
+            a, b = adj[n]
+            adj[a].discard(n)
+            adj[b].discard(n)
+            adj[a].add(b)
+            adj[b].add(a)
+            adj[n] = set()
 
 
 # S-bends the generator draws: a sideways step of at least this much, and this share of
