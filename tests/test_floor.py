@@ -169,3 +169,23 @@ def test_blurring_only_where_the_tape_reaches_gives_the_whole_rows_bits(name, si
     # and it is a blur: bare floor far from the tape, the tape's centre dark
     assert whole[0, 0] == pytest.approx(floor.floor_reflectance, abs=1e-6)
     assert whole.min() < floor.floor_reflectance / 2
+
+
+def test_blurring_where_the_tape_reaches_keeps_the_bits_at_the_floors_edges():
+    # Tape up to the floor's very edges (an image track has no margin): a piece ending
+    # where the row ends must leave OpenCV's scalar code the row's own last columns.
+    from dataclasses import replace
+
+    rng = np.random.default_rng(5)
+    base = rasterise(load_maze(MAZES / "corners.toml"))
+    for trial in range(40):
+        rows, cols = int(rng.integers(1, 300)), int(rng.integers(20, 700))
+        cov = np.zeros((rows, cols), np.uint8)
+        for _ in range(int(rng.integers(1, 5))):
+            c0 = int(rng.integers(0, cols))
+            cov[:, c0 : c0 + int(rng.integers(1, 30))] = 255  # a line, maybe at an edge
+        cov[:, cols - int(rng.integers(1, 8)) :] = rng.integers(0, 256)  # the right edge
+        floor = replace(base, coverage=cov)
+        for sigma_mm in (0.3, 2.0, 5.0):
+            whole = _whole_rows_blur(floor, sigma_mm / 1000)
+            assert np.array_equal(floor.blurred(sigma_mm / 1000), whole), (trial, sigma_mm)

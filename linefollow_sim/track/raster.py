@@ -134,7 +134,9 @@ class Floor:
 
         sigma_px = sigma_m / self.resolution_m
         pad = self._pad(sigma_px)
-        bare = None if imperfect else _bare_blur(self.coverage.shape[1], sigma_px, pad, lo)
+        # (A floor of a few rows: OpenCV's vertical pass there is not the bare row's.)
+        plain = not imperfect and rows > 2 * pad + 1
+        bare = _bare_blur(self.coverage.shape[1], sigma_px, pad, lo) if plain else None
         for r0 in starts:
             r1 = min(rows, r0 + strip)
             a, b = max(0, r0 - pad), min(rows, r1 + pad)
@@ -225,6 +227,7 @@ def _bare_blur(cols: int, sigma_px: float, pad: int, lo: np.float32) -> np.ndarr
 # OpenCV's scalar code sums a row's last few columns (fewer than 32 at any vector width),
 # which then fall outside what is kept.
 _SPAN_MARGIN = 32
+_VECTOR_ALIGN = 64  # a multiple of every vector width's column count (float32: 4 to 16)
 
 
 def _blur_reached(
@@ -256,6 +259,10 @@ def _blur_reached(
     for s, e in zip(np.r_[used[0], used[gaps + 1]], np.r_[used[gaps], used[-1]] + 1):
         s0, e0 = max(0, int(s) - pad), min(cols, int(e) + pad)  # the columns tape reaches
         s1, e1 = max(0, s0 - reach + pad), min(cols, e0 + reach - pad)
+        if e1 == cols:
+            # A piece ending where the row ends: started on a multiple of the vector
+            # widths, its last columns are the row's, summed by the same scalar code.
+            s1 -= s1 % _VECTOR_ALIGN
         part = cov[:, s1:e1].astype(np.float32)
         part *= k
         part += lo
