@@ -170,3 +170,16 @@ def test_a_command_line_builds_only_its_commands_parser_and_parses_the_same():
     ):
         assert _commands(parser(argv)) == {argv[0]}
         assert parser(argv).parse_args(argv) == parser([]).parse_args(argv)
+
+
+def test_a_usage_error_at_the_top_level_names_every_command(capsys):
+    import pytest
+
+    from linefollow_sim.cli import COMMANDS, parser
+
+    with pytest.raises(SystemExit):
+        argv = ["run", "x.toml", "--out", "o", "--bogus"]
+        parser(argv).parse_args(argv)
+    err = capsys.readouterr().err
+    assert "unrecognized arguments: --bogus" in err
+    assert all(name in err for name in COMMANDS), err

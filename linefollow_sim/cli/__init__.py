@@ -57,8 +57,12 @@ class _Parser(argparse.ArgumentParser):
     """A subcommand's usage error is its one line and where to read on: argparse would
     print the whole usage block first (19 lines for ``run``), the error under it."""
 
+    every = True  # the top level with every command's parser (see parser())
+
     def error(self, message: str) -> NoReturn:
         if self._subparsers is not None:  # the top level: its usage names the commands
+            if not self.every:
+                self.usage = parser([]).format_usage().removeprefix("usage: ").rstrip()
             super().error(message)
         self.exit(2, f"{self.prog}: error: {message}\n(`{self.prog} --help` lists the options)\n")
 
@@ -89,8 +93,9 @@ def parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
     )
     p.add_argument("--version", action=_VersionAction, nargs=0, help="show the version and exit")
     sub = p.add_subparsers(dest="command", required=True)
-    first = argv[0] if argv else None
-    for name in (first,) if first in _ADD else _ADD:
+    first = argv[0] if argv else ""
+    p.every = first not in _ADD
+    for name in _ADD if p.every else (first,):
         _ADD[name](sub)
     return p
 
@@ -135,12 +140,14 @@ _NORMAL_EXIT = frozenset({"batch"})
 
 
 def _collect_less() -> None:
-    """The collector tuned for a command's process: what the imports made (modules,
-    classes, functions: some 27,000 objects, alive to the end) frozen out of its sight, so
-    no collection walks them again, and a young generation of 10,000 objects instead of
-    700: a run's loop makes no cyclic garbage (its frames and commands are freed by their
-    counts), only the log's rows, which live until their chunk is packed. An 8x8 run's
-    collections: 141 young, 13 middle and 1 full (32-58 ms) become 57 and 5 (20-28 ms)."""
+    """The collector tuned for a command's process: what the command line's imports
+    made (numpy's, pymunk's and ours: modules, classes, functions, some 27,000 objects,
+    alive to the end) frozen out of its sight, so no collection walks them again (OpenCV
+    and networkx, imported later where a run needs them, stay in its view), and a young
+    generation of 10,000 objects instead of 700: a run's loop makes no cyclic garbage
+    (its frames and commands are freed by their counts), only the log's rows, which live
+    until their chunk is packed. An 8x8 run's collections: 141 young, 13 middle and 1 full
+    (32-58 ms) become 57 and 5 (20-28 ms)."""
     gc.freeze()
     gc.set_threshold(10_000, 10, 10)
 

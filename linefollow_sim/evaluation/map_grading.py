@@ -152,7 +152,8 @@ def _robot_graph_shortest_m(nx: Any, mapping: dict) -> float | None:
             robot_graph.add_edge(a, b, length_m=math.dist(coords[a], coords[b]))
     if mapping.get("goal") is None or not robot_graph.has_node(mapping["goal"]):
         return None
-    return float(nx.shortest_path_length(robot_graph, 0, mapping["goal"], weight="length_m"))
+    length: float = nx.shortest_path_length(robot_graph, 0, mapping["goal"], weight="length_m")
+    return length
 
 
 def map_in_maze_frame(maze: Maze, mapping: dict) -> dict:
