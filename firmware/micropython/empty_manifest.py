@@ -1,0 +1,1 @@
+# Nothing frozen: the plain interpreter (scripts/build_micropython.py).
