@@ -198,11 +198,19 @@ def test_a_way_read_near_an_axis_and_driven_along_it_is_the_axis() -> None:
     assert abs(nav.coordinate[2][1] - 0.5) < 1e-9
 
 
-def test_a_way_the_encoders_show_off_the_axes_keeps_its_reading() -> None:
-    """Driven 9 degrees short of west (an angled line): no axis within 5 degrees of the
-    encoders' direction, and the reading's 83 degrees stands."""
-    nav = _read_7_degrees_short_of_west(math.pi - math.radians(9.0))
-    assert abs(nav.leaving[(1, 2)] - (2 + 83 / 90)) < 1e-9
+def test_a_way_read_at_an_angle_takes_the_encoders_direction() -> None:
+    """Driven 9 degrees short of west (an angled line, no axis within 5 degrees of the
+    encoders' direction) after a reading of 83: the way, the map's heading and the edge
+    take the encoders' 81 degrees (a reading at an angle errs by more than they do), and
+    the reading's value is no longer one of the point's ways."""
+    heading = math.pi - math.radians(9.0)
+    nav = _read_7_degrees_short_of_west(heading)
+    driven = direction_value(heading)  # (the map frame is the odometry frame here)
+    assert abs(turn_between(nav.leaving[(1, 2)], driven)) < 1e-6
+    assert abs(turn_between(nav.direction, driven)) < 1e-6
+    assert not any(abs(w - (2 + 83 / 90)) < 1e-9 for w in nav.ways[1])
+    x, y = nav.coordinate[2]
+    assert math.hypot(x - 0.4 * math.cos(heading), y - 0.5 - 0.4 * math.sin(heading)) < 1e-6
 
 
 def test_a_point_met_along_a_way_it_lacks_is_recognised_by_the_others() -> None:

@@ -437,13 +437,10 @@ def driven_way(nav, prev: int, leave: float, at) -> float | None:  # noqa: ANN00
     if meas is None:
         return None
     if same_direction(leave, meas, HEADING_CHECK_RAD):
-        return axis_way(nav, prev, leave, meas)
+        axis = axis_way(nav, prev, leave, meas)
+        return axis if axis is not None else angle_driven(nav, prev, leave, meas, at)
     meas = on_axis(meas)
-    # Not a sideways step (an S-bend ends heading along the way it left along, a straight
-    # along its chord): the heading it arrived with is nearer the chord's.
-    end = nav._frame_at(at.travelled_m, nav._quarters * QUARTER)
-    end = direction_value(at.seg_end_heading_rad - end)
-    if abs(turn_between(end, meas)) >= abs(turn_between(end, leave)):
+    if not along_chord(nav, leave, meas, at):
         return None
     best = None
     best_d = HEADING_CHECK_RAD
@@ -458,6 +455,35 @@ def driven_way(nav, prev: int, leave: float, at) -> float | None:  # noqa: ANN00
         ways.discard(leave)
     else:
         nav.type[prev] += 1
+    ways.add(meas)
+    return meas
+
+
+def along_chord(nav, leave: float, meas: float, at) -> bool:  # noqa: ANN001
+    """Whether the segment arrived heading nearer its chord's direction ``meas`` than the
+    way it left along, ``leave``: a straight, not a sideways step (an S-bend ends heading
+    along the way it left along, a straight along its chord)."""
+    end = nav._frame_at(at.travelled_m, nav._quarters * QUARTER)
+    end = direction_value(at.seg_end_heading_rad - end)
+    return abs(turn_between(end, meas)) < abs(turn_between(end, leave))
+
+
+def angle_driven(nav, prev: int, leave: float, meas: float, at) -> float | None:  # noqa: ANN001
+    """The encoders' direction ``meas`` for a way of point ``prev`` read at an angle
+    (``leave`` off the axes), driven for the first time along a straight under the
+    heading check; else None (the reading's stands). A reading at an angle errs by up to
+    3 degrees (``scripts/way_angles.py``), and 10 where a way's tape merges with another's
+    (under the check); the encoders' direction by 0.6 in the median, 2.0 at the 95th
+    percentile (``scripts/heading_check.py``). Placed by the reading, each angled edge
+    put its far point a few centimetres to the side, and their sum over a few edges took
+    points met again 10-20 cm from the map's copy: past the reach of the match, a new
+    copy of each."""
+    if leave == int(leave) or leave in nav.driven[prev]:
+        return None  # (a right angle: the axes hold; driven before: measured then)
+    if not along_chord(nav, leave, meas, at):
+        return None
+    ways = nav.ways[prev]
+    ways.discard(leave)
     ways.add(meas)
     return meas
 
