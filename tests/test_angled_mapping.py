@@ -245,3 +245,17 @@ def test_a_way_misread_from_both_sides_is_asked_for_as_read_now() -> None:
     outs = {absolute_value(3.7, w) for w in (LEFT, RIGHT)} | {1.7}  # 0.7, 2.7
     tokens = settle_arrival(nav, 1, 0, None, frozenset({LEFT, RIGHT}), outs)
     assert tokens[3.3] == RIGHT and tokens[4.3] == LEFT
+
+
+def test_a_way_arrived_along_settled_onto_another_it_holds_keeps_the_count() -> None:
+    """A point holding ways 1, 1.5 and 2 (two besides the one it was first met along),
+    met now along 1 by the encoders and read 1.5 and 4.5: the pairing in order round
+    takes 1.5 for the way arrived along, which the encoders' 1 replaces, though 1 is one
+    of its ways already. The point's count of ways is what it holds: it is not left
+    waiting for a way it no longer has (the next choice there asked the planner for a
+    path to itself: IndexError, a firmware_error)."""
+    nav = SimpleNamespace(
+        direction=3, ways=[set(), {1, 1.5, 2}], leaving={}, driven=[set(), set()], type=[0, 2]
+    )
+    settle_arrival(nav, 1, 0, None, frozenset({"+135", "-135"}), {1, 1.5, 4.5})
+    assert nav.type[1] == len(nav.ways[1]) - 1

@@ -616,6 +616,8 @@ def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) ->
     if arrived is None and pairing is not None:
         arrived = pairing[back]
         if not same_direction(arrived, back, HEADING_CHECK_RAD) and arrived not in nav.driven[n]:
+            if back in nav.ways[n]:
+                nav.type[n] -= 1  # two of its ways are one: the point holds what it has
             nav.ways[n].discard(arrived)
             nav.ways[n].add(back)
             pairing[back] = back
