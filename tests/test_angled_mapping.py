@@ -198,11 +198,19 @@ def test_a_way_read_near_an_axis_and_driven_along_it_is_the_axis() -> None:
     assert abs(nav.coordinate[2][1] - 0.5) < 1e-9
 
 
-def test_a_way_the_encoders_show_off_the_axes_keeps_its_reading() -> None:
-    """Driven 9 degrees short of west (an angled line): no axis within 5 degrees of the
-    encoders' direction, and the reading's 83 degrees stands."""
-    nav = _read_7_degrees_short_of_west(math.pi - math.radians(9.0))
-    assert abs(nav.leaving[(1, 2)] - (2 + 83 / 90)) < 1e-9
+def test_a_way_read_at_an_angle_takes_the_encoders_direction() -> None:
+    """Driven 9 degrees short of west (an angled line, no axis within 5 degrees of the
+    encoders' direction) after a reading of 83: the way, the map's heading and the edge
+    take the encoders' 81 degrees (a reading at an angle errs by more than they do), and
+    the reading's value is no longer one of the point's ways."""
+    heading = math.pi - math.radians(9.0)
+    nav = _read_7_degrees_short_of_west(heading)
+    driven = direction_value(heading)  # (the map frame is the odometry frame here)
+    assert abs(turn_between(nav.leaving[(1, 2)], driven)) < 1e-6
+    assert abs(turn_between(nav.direction, driven)) < 1e-6
+    assert not any(abs(w - (2 + 83 / 90)) < 1e-9 for w in nav.ways[1])
+    x, y = nav.coordinate[2]
+    assert math.hypot(x - 0.4 * math.cos(heading), y - 0.5 - 0.4 * math.sin(heading)) < 1e-6
 
 
 def test_a_point_met_along_a_way_it_lacks_is_recognised_by_the_others() -> None:
@@ -237,3 +245,17 @@ def test_a_way_misread_from_both_sides_is_asked_for_as_read_now() -> None:
     outs = {absolute_value(3.7, w) for w in (LEFT, RIGHT)} | {1.7}  # 0.7, 2.7
     tokens = settle_arrival(nav, 1, 0, None, frozenset({LEFT, RIGHT}), outs)
     assert tokens[3.3] == RIGHT and tokens[4.3] == LEFT
+
+
+def test_a_way_arrived_along_settled_onto_another_it_holds_keeps_the_count() -> None:
+    """A point holding ways 1, 1.5 and 2 (two besides the one it was first met along),
+    met now along 1 by the encoders and read 1.5 and 4.5: the pairing in order round
+    takes 1.5 for the way arrived along, which the encoders' 1 replaces, though 1 is one
+    of its ways already. The point's count of ways is what it holds: it is not left
+    waiting for a way it no longer has (the next choice there asked the planner for a
+    path to itself: IndexError, a firmware_error)."""
+    nav = SimpleNamespace(
+        direction=3, ways=[set(), {1, 1.5, 2}], leaving={}, driven=[set(), set()], type=[0, 2]
+    )
+    settle_arrival(nav, 1, 0, None, frozenset({"+135", "-135"}), {1, 1.5, 4.5})
+    assert nav.type[1] == len(nav.ways[1]) - 1
