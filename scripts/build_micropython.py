@@ -55,11 +55,19 @@ def _can_build_32bit() -> str | None:
     return None
 
 
-def _mpy_cross() -> str | None:
-    exe = shutil.which("mpy-cross", path=str(Path(sys.executable).parent)) or shutil.which(
-        "mpy-cross"
-    )
-    return exe
+def _mpy_cross() -> str:
+    """The mpy-cross 1.22.1 wheel's executable, as build_mpy.py finds and checks it."""
+    import importlib.util
+
+    path = ROOT / "firmware" / "pololu_3pi_2040" / "build_mpy.py"
+    spec = importlib.util.spec_from_file_location("build_mpy", path)
+    assert spec is not None and spec.loader is not None
+    build_mpy = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(build_mpy)
+    try:
+        return str(build_mpy.mpy_cross())
+    except SystemExit as exc:  # missing, or another version: said in its message
+        raise RuntimeError(str(exc)) from None
 
 
 def build(frozen: bool = False, jobs: int = 2) -> Path:
@@ -89,10 +97,8 @@ def build(frozen: bool = False, jobs: int = 2) -> Path:
         "CFLAGS_EXTRA=-DMICROPY_FLOAT_IMPL=MICROPY_FLOAT_IMPL_FLOAT"
         " -Wno-missing-field-initializers",
     ]
-    mpy_cross = _mpy_cross()  # (its manifest tool asks for one even with nothing to freeze)
-    if mpy_cross is None:
-        raise RuntimeError("needs the mpy-cross 1.22.1 wheel (in the test extras)")
-    args.append(f"MICROPY_MPYCROSS={mpy_cross}")
+    # (its manifest tool asks for one even with nothing to freeze)
+    args.append(f"MICROPY_MPYCROSS={_mpy_cross()}")
     if frozen:  # the robot's manifest includes its port's board manifest: none on unix
         args.append(f"MICROPY_MANIFEST_PORT_DIR={SOURCE / 'unix_boards'}")
     proc = subprocess.run(args, capture_output=True, text=True)
