@@ -153,12 +153,8 @@ class Floor:
                 out[r0:r1] = self._imperfect(out[r0:r1], part, r0 - a, r0, sigma_px)
 
     def _reflectance_rows(self, a: int, b: int, lo: np.float32, k: np.float32) -> np.ndarray:
-        """Rows a..b of the unblurred reflectance, float32: ``lo + coverage * k``, the
-        same float32 operations as :attr:`image`, in one array (no temporaries)."""
-        part = self.coverage[a:b].astype(np.float32)
-        part *= k
-        part += lo
-        return part
+        """Rows a..b of the unblurred reflectance (see :func:`_reflectance`)."""
+        return _reflectance(self.coverage[a:b], lo, k)
 
     def _imperfect(
         self, seen: np.ndarray, part: np.ndarray, skip: int, r0: int, sigma_px: float
@@ -208,6 +204,15 @@ class Floor:
             d = np.hypot(xs[None, c0:c1] - p.x_m, ys[r0:r1, None] - p.y_m)
             edge = 0.2 * p.r_m  # soft rim
             out[r0:r1, c0:c1] += p.delta * np.clip((p.r_m - d) / edge, 0.0, 1.0)
+
+
+def _reflectance(coverage: np.ndarray, lo: np.float32, k: np.float32) -> np.ndarray:
+    """The unblurred reflectance of ``coverage``'s pixels, float32: ``lo + coverage * k``,
+    the same float32 operations as :attr:`Floor.image`, in one array (no temporaries)."""
+    part = coverage.astype(np.float32)
+    part *= k
+    part += lo
+    return part
 
 
 def _bare_blur(cols: int, sigma_px: float, pad: int, lo: np.float32) -> np.ndarray:
@@ -263,11 +268,12 @@ def _blur_reached(
             # A piece ending where the row ends: started on a multiple of the vector
             # widths, its last columns are the row's, summed by the same scalar code.
             s1 -= s1 % _VECTOR_ALIGN
-        part = cov[:, s1:e1].astype(np.float32)
-        part *= k
-        part += lo
         blurred = cv2.GaussianBlur(
-            part, (0, 0), sigmaX=sigma_px, sigmaY=sigma_px, borderType=cv2.BORDER_REPLICATE
+            _reflectance(cov[:, s1:e1], lo, k),
+            (0, 0),
+            sigmaX=sigma_px,
+            sigmaY=sigma_px,
+            borderType=cv2.BORDER_REPLICATE,
         )
         out[r0:r1, s0:e0] = blurred[r0 - a : r1 - a, s0 - s1 : e0 - s1]
 
