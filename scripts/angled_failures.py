@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from linefollow_sim import batch
+from linefollow_sim.evaluation.map_grading import bends
 from linefollow_sim.track import load_maze
 from linefollow_sim.track.generate import generate_mapping, write_maze_toml
 from linefollow_sim.track.model import Maze
@@ -39,12 +40,32 @@ def _relative(maze: Maze, point: str, prev: str) -> list[int]:
     )
 
 
+def _came_by(maze: Maze, point: str, prev: str, bent: set[str]) -> str | None:
+    """The neighbour of ``point`` a segment from ``prev`` arrived by: ``prev`` itself, or
+    the last of a chain of bends rounded on the way (map_grading.bends), else None."""
+    if prev in maze.neighbours(point):
+        return prev
+    for b in maze.neighbours(point):
+        last, here = point, b
+        for _ in range(len(bent)):  # (a ring of bends ends the walk)
+            if here not in bent:
+                break
+            nxt = [n for n in maze.neighbours(here) if n != last]
+            if not nxt:
+                break
+            last, here = here, nxt[0]
+            if here == prev:
+                return b
+    return None
+
+
 def first_wrong(maze: Maze, report: dict[str, Any]) -> tuple[str, str]:
     """(cause, detail) of a failed run's first wrong step."""
     rec = report["mapping"]
     segs = [s for s in report["segments"] if s["stage"] == "explore"]
     reads = [j for j in report["firmware"]["junctions"] if j["stage"] == "explore"]
     t2m, m2t = {"S": 0}, {0: "S"}
+    bent = set(bends(maze))
     for i, (seg, read) in enumerate(zip(segs, reads)):
         if i + 1 >= len(rec["point"]):
             break
@@ -53,8 +74,9 @@ def first_wrong(maze: Maze, report: dict[str, Any]) -> tuple[str, str]:
             if m == rec["point"][i]:
                 continue  # a corner's overhang: the point named again
             return "ended off any point", f"after {prev}, read {read['ways']}"
-        ways = _relative(maze, t, prev) if prev in maze.neighbours(t) else []
-        shown = ways if prev in maze.neighbours(t) else "(arrived off an edge)"
+        came = _came_by(maze, t, prev, bent)
+        ways = _relative(maze, t, came) if came is not None else []
+        shown = ways if came is not None else "(arrived off an edge)"
         detail = f"{t} {shown} read {read['ways']}"
         if t in t2m and t2m[t] != m:
             return "known point not recognised", detail

@@ -177,6 +177,18 @@ def test_a_generated_angled_maze_is_mapped_on_the_default_robot(tmp_path) -> Non
     assert report["truth"]["map_correct"], report["truth"]["problems"]
 
 
+def test_a_fast_run_turns_past_a_45_degree_way_to_the_right_angle_one(tmp_path) -> None:
+    """Generated angled maze 2, PID, seed 0: the fast run turns left at P3_0, whose
+    +48 way lies inside the quarter turn's sweep. Taking the first line there (the +48
+    one) led to a dead end and the run ended ``lost``; the turn passes that way first."""
+    path = tmp_path / "g02.toml"
+    write_maze_toml(path, generate_mapping(5, 5, 0.25, 2, curves=0.0, angles=0.5))
+    report = build_report(simulate(build_spec(RunOptions(path, seed=0))))
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"], report["truth"]["problems"]
+    assert "P4_2" in report["truth"]["bends_rounded"]
+
+
 def _read_7_degrees_short_of_west(heading_rad: float) -> MappingNavigator:
     """North 0.5 m to a corner whose way is read 83 degrees to the left (7 short of
     west: a reading 2 degrees off after a heading 5 off), then driven along
@@ -259,3 +271,86 @@ def test_a_way_arrived_along_settled_onto_another_it_holds_keeps_the_count() -> 
     )
     settle_arrival(nav, 1, 0, None, frozenset({"+135", "-135"}), {1, 1.5, 4.5})
     assert nav.type[1] == len(nav.ways[1]) - 1
+
+
+BEND_MAZE = (
+    'version = 2\nname = "bend"\nstart = "S"\ngoal = "G"\n'
+    'edges = [["S", "A"], ["A", "B"], ["B", "G"], ["A", "C"]]\n'
+    "[points]\nS = [0, 0]\nA = [0, 40]\nB = [{bx}, {by}]\nG = [{gx}, {gy}]\nC = [-30, 40]\n"
+)
+
+
+def _bend_mapping(names: list[str], order: list[str], xy: dict, plan: list[str]) -> tuple:
+    """A map of ``names`` (ids by position) driven in ``order``, with its grading events."""
+    ids = [names.index(n) for n in order]
+    adjacency: dict[str, list[int]] = {}
+    for a, b in zip(ids, ids[1:]):
+        adjacency.setdefault(str(a), []).append(b)
+        adjacency.setdefault(str(b), []).append(a)
+    mapping = {
+        "point": ids,
+        "coordinate": [[xy[n][0] / 100, xy[n][1] / 100] for n in names],
+        "adjacency": adjacency,
+        "goal": names.index("G"),
+        "plan": {"path": [names.index(n) for n in plan]},
+    }
+    return mapping, {"events": [{"stage": "explore", "point": n} for n in order[1:]]}
+
+
+def test_a_bend_the_follower_rounded_is_part_of_its_edge(tmp_path) -> None:
+    """B bends the line 45 degrees on to G: a map that never stopped at B (A to G in one
+    edge) is the maze's, the bend named in ``bends_rounded``; a map that read B is too."""
+    bx, by = 0, 80
+    path = tmp_path / "bend.toml"
+    path.write_text(BEND_MAZE.format(bx=bx, by=by, gx=30, gy=110))
+    maze = load_maze(path)
+    from linefollow_sim.evaluation.map_grading import bends
+
+    assert bends(maze) == ["B"]  # (A is a T: not a bend; S and G are ends)
+    xy = {"S": (0, 0), "A": (0, 40), "B": (bx, by), "G": (30, 110), "C": (-30, 40)}
+    rounded = _bend_mapping(
+        ["S", "A", "C", "G"], ["S", "A", "C", "A", "G"], xy, ["S", "A", "G"]
+    )  # fmt: skip
+    got = grade_map(maze, *rounded)
+    assert got["map_correct"] and got["path_optimal"], got["problems"]
+    assert got["bends_rounded"] == ["B"]
+    assert got["plan_true_length_cm"] == pytest.approx(40 + 40 + 30 * 2**0.5, abs=1e-3)
+    held = _bend_mapping(
+        ["S", "A", "C", "B", "G"], ["S", "A", "C", "A", "B", "G"], xy, ["S", "A", "B", "G"]
+    )  # fmt: skip
+    got = grade_map(maze, *held)
+    assert got["map_correct"] and got["bends_rounded"] == [], got["problems"]
+
+
+def test_a_right_angle_corner_left_off_the_map_is_still_missing(tmp_path) -> None:
+    """The same maze with B a right-angle corner (G due east of it): a map without B is
+    not the maze's (the paper's firmware reads every right-angle turn)."""
+    path = tmp_path / "corner.toml"
+    path.write_text(BEND_MAZE.format(bx=0, by=80, gx=40, gy=80))
+    maze = load_maze(path)
+    xy = {"S": (0, 0), "A": (0, 40), "G": (40, 80), "C": (-30, 40)}
+    mapping, grading = _bend_mapping(
+        ["S", "A", "C", "G"], ["S", "A", "C", "A", "G"], xy, ["S", "A", "G"]
+    )  # fmt: skip
+    got = grade_map(maze, mapping, grading)
+    assert not got["map_correct"]
+    assert "maze points not on the map: B" in got["problems"]
+    assert got["bends_rounded"] == []
+
+
+def test_a_quarter_turn_takes_a_line_only_past_the_angled_ways_in_its_sweep() -> None:
+    """Turning left at a point read "left" and "+48", the +48 line reaches the array's
+    centre first: the turn takes a line only 15 degrees past it (and never within 25 of
+    its target); ways outside the sweep, or on the other side, leave it as it was."""
+    from linefollow_sim.controller.way_angles import past_angled_ways
+
+    m45 = math.radians(45.0)
+    deg = math.degrees
+    assert deg(past_angled_ways(LEFT, frozenset({LEFT, "+48"}), m45)) == pytest.approx(63.0)
+    assert deg(past_angled_ways(RIGHT, frozenset({RIGHT, "-62"}), m45)) == pytest.approx(65.0)
+    assert past_angled_ways(LEFT, frozenset({LEFT, "-48"}), m45) == m45  # the other side
+    assert past_angled_ways(LEFT, frozenset({LEFT, "+120"}), m45) == m45  # past the target
+    assert past_angled_ways(LEFT, frozenset({LEFT, STRAIGHT}), m45) == m45
+    assert past_angled_ways(LEFT, frozenset({"+20"}), m45) == m45  # (35: under the least)
+    back = past_angled_ways(BACK, frozenset({"+150"}), math.radians(150.0))
+    assert deg(back) == pytest.approx(155.0)

@@ -4,6 +4,11 @@ The map is in the robot's frame (start at (0, 0), heading north); the maze frame
 file's. The known start pose takes one to the other. Map point ids are matched to maze
 points through the junction grading: the k-th entry of the Point array after the start is
 the point of the k-th exploration event.
+
+A bend (a point where the line bends by less than :data:`BEND_MAX_TURN_DEG` and goes on, no
+other way) is not a junction: a follower rounds it as it rounds a curve, or reads it as a
+turn. The map may hold it or not; one it leaves out is graded as part of the edge that
+joins its neighbours (its length the sum of the two), as a curve is.
 """
 
 from __future__ import annotations
@@ -12,6 +17,10 @@ import math
 from typing import Any
 
 from linefollow_sim.track.model import Maze
+
+# A point where the line turns by less than this (deg) and goes on is a bend: a follower
+# may round it unseen. A right-angle corner is a turn the paper's firmware always reads.
+BEND_MAX_TURN_DEG = 80.0
 
 
 def to_maze_frame(maze: Maze, x_m: float, y_m: float) -> tuple[float, float]:
@@ -32,10 +41,11 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
     points = mapping["point"]
     matches, problems = _match_points(maze, points, grading)
     errors = _placement(maze, mapping, matches, tolerance_m, problems)
-    _check_points_and_edges(maze, points, matches, problems)
     import networkx as nx  # here only: a run that maps nothing never imports it
 
-    plan_true_m, path_optimal = _plan_on_the_maze(nx, maze, mapping, matches)
+    graph, rounded = _graph_without_rounded_bends(maze, matches)
+    _check_points_and_edges(graph, points, matches, problems)
+    plan_true_m, path_optimal = _plan_on_the_maze(nx, maze, graph, mapping, matches)
     nx_length = _robot_graph_shortest_m(nx, mapping)
     return {
         "matches": {str(k): v for k, v in matches.items()},
@@ -46,7 +56,43 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
         "path_optimal": path_optimal,
         "plan_true_length_cm": round(plan_true_m * 100, 3) if plan_true_m is not None else None,
         "shortest_path_cm": round(maze.shortest_path_length_m() * 100, 3),
+        "bends_rounded": rounded,
     }
+
+
+def bends(maze: Maze) -> list[str]:
+    """The maze's bends: points with two ways that turn the line by less than
+    :data:`BEND_MAX_TURN_DEG` (not the start or the goal), sorted."""
+    out = []
+    for p in sorted(maze.points):
+        ways = maze.ways_at(p)
+        if len(ways) != 2 or p in (maze.start, maze.goal):
+            continue
+        apart = abs(ways[1][0] - ways[0][0])
+        turn = math.pi - min(apart, 2 * math.pi - apart)
+        if abs(turn) < math.radians(BEND_MAX_TURN_DEG):
+            out.append(p)
+    return out
+
+
+def _graph_without_rounded_bends(maze: Maze, matches: dict[int, str | None]) -> tuple[Any, list]:
+    """The maze graph with each bend the map does not hold joined into one edge between
+    its neighbours (length the sum; a bend whose neighbours are joined already, or are one
+    point, stays), and the names of those bends."""
+    g = maze.graph()
+    named = {n for n in matches.values() if n is not None}
+    rounded = []
+    for p in bends(maze):
+        if p in named:
+            continue
+        a, b = list(g.neighbors(p))[:2] if g.degree(p) == 2 else (None, None)
+        if a is None or a == b or g.has_edge(a, b):
+            continue
+        length_m = g[a][p]["length_m"] + g[p][b]["length_m"]
+        g.remove_node(p)
+        g.add_edge(a, b, length_m=length_m)
+        rounded.append(p)
+    return g, rounded
 
 
 def _match_points(
@@ -104,19 +150,20 @@ def _placement(
 
 
 def _check_points_and_edges(
-    maze: Maze, points: list[int], matches: dict[int, str | None], problems: list[str]
+    graph: Any, points: list[int], matches: dict[int, str | None], problems: list[str]
 ) -> None:
     """The maze points the map lacks, and whether its edges (consecutive Point-array
-    entries) are the maze's, added to ``problems``."""
+    entries) are the maze's (``graph``: the maze's, bends the map rounded joined), added
+    to ``problems``."""
     map_edges = set()
     for a, b in zip(points, points[1:]):
         if a != b:
             ma, mb = matches.get(a), matches.get(b)
             map_edges.add(frozenset((ma or f"?{a}", mb or f"?{b}")))
-    true_edges = {frozenset(e) for e in maze.edges}
+    true_edges = {frozenset(e) for e in graph.edges}
     named = [n for n in matches.values() if n is not None]
-    if set(named) != set(maze.points):
-        missing = sorted(set(maze.points) - set(named))
+    if set(named) != set(graph.nodes):
+        missing = sorted(set(graph.nodes) - set(named))
         if missing:
             problems.append(f"maze points not on the map: {', '.join(missing)}")
     if map_edges != true_edges:
@@ -125,13 +172,12 @@ def _check_points_and_edges(
 
 
 def _plan_on_the_maze(
-    nx: Any, maze: Maze, mapping: dict, matches: dict[int, str | None]
+    nx: Any, maze: Maze, g: Any, mapping: dict, matches: dict[int, str | None]
 ) -> tuple[float | None, bool]:
-    """(the plan's length on the true maze, m, or None where it is not a maze path;
+    """(the plan's length on the true maze ``g``, m, or None where it is not a maze path;
     whether it runs start to goal as short as the maze's shortest path)."""
     path = (mapping.get("plan") or {}).get("path") or []
     names = [matches.get(p) for p in path]
-    g = maze.graph()
     if not path or None in names or not all(g.has_edge(a, b) for a, b in zip(names, names[1:])):
         return None, False
     true_m = sum(g[a][b]["length_m"] for a, b in zip(names, names[1:]))
