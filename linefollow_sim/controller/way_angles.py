@@ -359,6 +359,34 @@ def turn_window(
     return (1 if target > 0 else -1), max(0.0, a - ANGLE_TOLERANCE_RAD), a + ANGLE_TOLERANCE_RAD
 
 
+# A quarter turn (or a turn round) whose sweep passes a way at another angle takes a line
+# only this far past that way's angle: turning left at a junction with ways "left" and
+# "+48", the +48 line reaches the array's centre first and was taken for the left one
+# (a fast run's turn on generated angled maze 2, which then met a dead end). 15 degrees
+# puts it more than a sensor pitch past the centre on a 4 cm array (the right-angle
+# turn's watched run is the one coming in at the edge turned towards) ...
+PASS_MARGIN_RAD = math.radians(15.0)
+# ... and never nearer than this to the turn's target: a way read at 60-70 degrees may lie
+# 10 degrees off, and the robot arrived askew by a few (25 took 33 of 60 generated runs
+# to a correct map, 15 took 32: scripts/curves_mapping.py --mazes 20 --curves 0 --angles 0.5).
+PASS_CAP_RAD = math.radians(25.0)
+
+
+def past_angled_ways(way: str, ways: frozenset, min_rad: float) -> float:
+    """The least turn (rad) a turn ``way`` ("left", "right" or "back") takes a line at,
+    from ``min_rad``: past every angle token of ``ways`` (the point's reading) that lies
+    between straight on and the turn's target on the side turned towards."""
+    sign = -1.0 if way == "right" else 1.0
+    target = math.pi if way == BACK else QUARTER
+    out = min_rad
+    for w in ways:
+        if is_angle_way(w):
+            a = way_angle(w) * sign
+            if 0.0 < a < target:
+                out = max(out, a + PASS_MARGIN_RAD)
+    return min(out, target - PASS_CAP_RAD) if out > min_rad else min_rad
+
+
 def centre_run(mask: int, count: int, from_left: bool) -> float | None:
     """The middle index of the run of dark sensors nearest the array's middle (ties: the
     one on the ``from_left`` side), None if none is dark: a turn to an angle takes its

@@ -140,6 +140,11 @@ class TurnPhase(Phase):
         self.min_rad = m.p.min_back_rad if back else m.min_turn_rad
         self.max_rad = m.p.max_back_rad if back else m.p.max_turn_rad
         self.middle = edge_run_middle
+        if m.p.angled_ways and way[:1] not in ("+", "-"):
+            # A way at an angle inside the sweep is not the line turned to: past it first.
+            from linefollow_sim.controller.way_angles import past_angled_ways
+
+            self.min_rad = past_angled_ways(way, m.seen_ways, self.min_rad)
         if way[:1] in ("+", "-"):
             # To a target angle: the line under the centre, the encoders' turn within a
             # tolerance of the way's angle (way_angles.turn_window).
