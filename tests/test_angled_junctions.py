@@ -170,3 +170,39 @@ def test_a_turn_to_an_angle_aims_where_the_array_meets_the_ways_line() -> None:
         135 - math.degrees(math.asin(0.015 * math.sin(math.radians(135)) / 0.04))
     )
     assert math.degrees(centre) == pytest.approx(119.6, abs=0.1)
+
+
+def _default_robot_run(tmp_path: Path, follower: str, seed: int) -> dict:
+    path = tmp_path / "y.toml"
+    path.write_text(Y_MAZE)
+    spec = build_spec(RunOptions(path, seed=seed, overrides=(("controller.follower", follower),)))
+    return build_report(simulate(spec))
+
+
+def test_a_bend_read_inside_an_edge_driven_before_is_no_point(tmp_path: Path) -> None:
+    """Default robot, PID, seed 0: going up, the follower rounds the 45-degree corner B
+    unseen (A to G one edge, 67 cm by the encoders); coming back it reads B as a
+    junction 33 cm on. No junction can lie inside an edge driven end to end: the Point
+    array names G again (no point, no edge) and the robot follows on. Before, B was taken
+    for A (the edge's other end), 40 cm off."""
+    report = _default_robot_run(tmp_path, "pid", 0)
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"], report["truth"]["problems"]
+    assert report["truth"]["bends_rounded"] == ["B"]
+    points = report["mapping"]["point"]
+    assert any(a == b for a, b in zip(points, points[1:]))  # (G named again at B)
+
+
+def test_a_bend_read_once_and_rounded_the_next_time_is_passed(tmp_path: Path) -> None:
+    """Default robot, paper follower, seed 0: B is read as a bend on the way up and
+    rounded coming back from the goal, the robot meeting A 68 cm on along an edge the map
+    has at 28: the Point array gets B, listed in ``passed`` (no junction event stands for
+    it), and the arrival is measured from B. Before, A met so far beyond B was taken for
+    a new point, 64 cm off, and the run ended ``stuck``."""
+    report = _default_robot_run(tmp_path, "paper", 0)
+    assert report["status"] == "ok", report["reason"]
+    assert report["truth"]["map_correct"], report["truth"]["problems"]
+    mapping = report["mapping"]
+    assert len(mapping["passed"]) == 1
+    b = mapping["point"][mapping["passed"][0]]
+    assert report["truth"]["matches"][str(b)] == "B"

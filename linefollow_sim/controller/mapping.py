@@ -151,6 +151,7 @@ class MappingNavigator(Navigator):
     def __init__(self, params: MappingParams | None = None) -> None:
         self.p = params or MappingParams()
         self.point: list = [0]  # the Point array
+        self.passed: list = []  # Point-array indices of bends rounded unseen (no event)
         self.type: list = [0]  # Type by point number (the start is a dead end)
         self.coordinate: list = [(0.0, 0.0)]
         self.ways: list = [{2}]  # absolute directions out of each point
@@ -603,6 +604,19 @@ class MappingNavigator(Navigator):
         if at.goal:
             return STOP_HERE
         i = self._plan_i + 1
+        if self.angled and i < len(plan):
+            # A bend read this time inside the planned edge: on along the line; a bend
+            # of the plan rounded unseen: the plan's next point is the one met.
+            from linefollow_sim.controller.way_angles import beyond_bend, carried, inside_edge
+
+            inside = inside_edge(self, plan[i - 1], plan[i], ways, at)
+            if inside:
+                return inside
+            at = carried(self, at)
+            on = self.leaving.get((plan[i], plan[i + 1])) if i + 1 < len(plan) else None
+            if on is not None and beyond_bend(self, plan[i - 1], plan[i], on, at) is not None:
+                self._plan_i = i
+                i += 1
         if i + 1 >= len(plan):
             self.failure = LOST
             self.failure_reason = "fast run: past the plan's last point without an end zone"
@@ -627,6 +641,7 @@ class MappingNavigator(Navigator):
     def report(self) -> dict:
         return {
             "point": list(self.point),
+            "passed": list(self.passed),
             "type": list(self.type),
             "explored": [self.explored(n) for n in range(self.total_points)],
             "coordinate": [list(c) for c in self.coordinate],

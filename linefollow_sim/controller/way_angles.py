@@ -838,6 +838,34 @@ def heading_check(nav, prev: int, leave: float, at) -> float | None:  # noqa: AN
     return fixed
 
 
+# A junction read along an edge already driven end to end, this much short of its
+# measured length (or a quarter of it, on long ones), lies inside that edge: no junction
+# can (the edge was driven without one), so it is a bend rounded the other time, or a
+# phantom. 8 cm: the least edge is 12 cm, and a reading's centre errs a centimetre or two.
+INSIDE_EDGE_M = 0.08
+INSIDE_EDGE_SHARE = 0.25
+
+
+def inside_edge(nav, prev: int, known, ways: frozenset, at) -> str:  # noqa: ANN001
+    """The way on ("" if this is not so) when the junction just met lies inside the
+    driven edge from ``prev`` to ``known`` (None: the edge is new): the segment driven
+    from ``prev`` (with any stretch carried) is well short of the edge's measured length.
+    The robot goes on along the way read nearest straight on; the stretch is carried
+    into the next segment (:func:`carried`), so the edge keeps its whole length."""
+    if known is None:
+        return ""
+    lengths = nav.edges.get((min(prev, known), max(prev, known)))
+    if not lengths:
+        return ""
+    edge_m = sum(lengths) / len(lengths)
+    c = getattr(nav, "_carry", None)
+    driven_m = at.segment_m + (c.segment_m if c is not None else 0.0)
+    if driven_m >= edge_m - max(INSIDE_EDGE_M, INSIDE_EDGE_SHARE * edge_m):
+        return ""
+    nav._carry = carried(nav, at)
+    return nearest_way(STRAIGHT, ways, math.pi) or "+0"
+
+
 def named_again(nav, ways: frozenset, at) -> tuple:  # noqa: ANN001 - MappingNavigator
     """(the way to take, "" to map the point as any; the Arrival to map it with): a sharp
     corner's overhang (:func:`corner_overhang`: back), the junction read again after a
@@ -845,10 +873,80 @@ def named_again(nav, ways: frozenset, at) -> tuple:  # noqa: ANN001 - MappingNav
     carried (:func:`carried`)."""
     if not ways and corner_overhang(nav, at):
         return BACK, at
+    if ways and not at.goal and len(nav.point) > 1:
+        prev = nav.point[-1]
+        inside = inside_edge(nav, prev, nav.neighbour.get((prev, nav.direction)), ways, at)
+        if inside:
+            nav.point.append(prev)  # (no point, no edge: the Point array repeats prev)
+            return inside, at
     again = read_again(nav, ways, at)
     if again:
         return again, at
-    return "", carried(nav, at)
+    at = carried(nav, at)
+    return "", passed_bend(nav, at) or at
+
+
+# A point whose two ways turn the line by less than this is a bend (as the grading's
+# map_grading.BEND_MAX_TURN_DEG): the follower may round it without a reading.
+BEND_TURN_RAD = math.radians(80.0)
+BEND_MATCH_RAD = math.radians(25.0)  # the encoders' turn through a bend against the map's
+
+
+def beyond_bend(nav, prev: int, k, on: float, at) -> float | None:  # noqa: ANN001
+    """The stretch (m) driven past map point ``k`` when the segment from ``prev`` ran
+    along the driven edge to ``k``, a bend the map holds (two ways, turning the line by
+    less than :data:`BEND_TURN_RAD`), and on along its way ``on``: well beyond the
+    edge's measured length (:data:`INSIDE_EDGE_M`), the encoders turning as the bend
+    does (within :data:`BEND_MATCH_RAD`). The robot rounded a bend it read another
+    time. None: it did not."""
+    if k is None or len(nav.ways[k]) != 2:
+        return None
+    lengths = nav.edges.get((min(prev, k), max(prev, k)))
+    back = nav.leaving.get((k, prev))
+    if not lengths or back is None:
+        return None
+    edge_m = sum(lengths) / len(lengths)
+    if at.segment_m <= edge_m + max(INSIDE_EDGE_M, INSIDE_EDGE_SHARE * edge_m):
+        return None
+    bend = turn_between(opposite_value(back), on)
+    if abs(bend) >= BEND_TURN_RAD:
+        return None
+    own = at.seg_end_heading_rad - at.seg_start_heading_rad
+    if abs(math.atan2(math.sin(own - bend), math.cos(own - bend))) > BEND_MATCH_RAD:
+        return None
+    return at.segment_m - edge_m
+
+
+def passed_bend(nav, at):  # noqa: ANN001, ANN201 - MappingNavigator, Arrival
+    """Exploring: where the segment just driven rounded a bend the map holds
+    (:func:`beyond_bend`), the Point array gets the bend (its index in ``nav.passed``:
+    no junction event stands for it) and the arrival is measured from it, along its
+    other way, on the heading the robot ended with (None: no bend was passed)."""
+    prev = nav.point[-1]
+    k = nav.neighbour.get((prev, nav.direction))
+    back = nav.leaving.get((k, prev)) if k is not None else None
+    if back is None:
+        return None
+    on, apart = back, -1.0
+    for w in nav.ways[k]:  # (the way farther round from back: no set order relied on)
+        d = abs(turn_between(back, w))
+        if d > apart:
+            on, apart = w, d
+    rest = beyond_bend(nav, prev, k, on, at)
+    if rest is None:
+        return None
+    nav.driven[prev].add(nav.direction)
+    nav.driven[k].add(back)
+    nav.point.append(k)
+    nav.passed.append(len(nav.point) - 1)
+    nav.direction = on
+    from linefollow_sim.controller.navigation import arrival
+
+    h = at.seg_end_heading_rad
+    return arrival(
+        at.x_m, at.y_m, at.heading_rad, at.travelled_m, rest, at.goal, at.time_model,
+        rest * math.cos(h), rest * math.sin(h), h, h,
+    )  # fmt: skip
 
 
 def plan_token(nav, direction: float, ways: frozenset) -> str:  # noqa: ANN001

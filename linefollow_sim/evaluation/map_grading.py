@@ -3,7 +3,8 @@
 The map is in the robot's frame (start at (0, 0), heading north); the maze frame is the
 file's. The known start pose takes one to the other. Map point ids are matched to maze
 points through the junction grading: the k-th entry of the Point array after the start is
-the point of the k-th exploration event.
+the point of the k-th exploration event (entries the firmware lists in ``passed``, bends it
+found it had rounded unseen, stand for no event).
 
 A bend (a point where the line bends by less than :data:`BEND_MAX_TURN_DEG` and goes on, no
 other way) is not a junction: a follower rounds it as it rounds a curve, or reads it as a
@@ -39,7 +40,7 @@ def grade_map(maze: Maze, mapping: dict, grading: dict, tolerance_m: float = 0.0
     point (the goal: of the end-zone square), in the maze's frame.
     """
     points = mapping["point"]
-    matches, problems = _match_points(maze, points, grading)
+    matches, problems = _match_points(maze, points, grading, mapping.get("passed") or [])
     errors = _placement(maze, mapping, matches, tolerance_m, problems)
     import networkx as nx  # here only: a run that maps nothing never imports it
 
@@ -96,16 +97,23 @@ def _graph_without_rounded_bends(maze: Maze, matches: dict[int, str | None]) -> 
 
 
 def _match_points(
-    maze: Maze, points: list[int], grading: dict
+    maze: Maze, points: list[int], grading: dict, passed_at: list[int] | None = None
 ) -> tuple[dict[int, str | None], list[str]]:
     """Each map point's maze point (None: it stood for none or several), and the problems."""
     events = [e for e in grading["events"] if e["stage"] in ("explore", "return")]
     seen: dict[int, set[str | None]] = {0: {maze.start}}
+    bent = set(bends(maze))
+    passed = set(passed_at or [])
+    e = 0
     for k, pid in enumerate(points[1:]):
-        truth = events[k]["point"] if k < len(events) else None
-        if truth is None and pid == points[k]:
+        if k + 1 in passed:
+            continue  # a bend the firmware says it rounded: no event stands for it
+        truth = events[e]["point"] if e < len(events) else None
+        e += 1
+        if (truth is None or truth in bent) and pid == points[k]:
             # The point just left, named again (the firmware's reading of it once more
-            # past a sharp corner or after a turn): no map point, no edge.
+            # past a sharp corner or after a turn, or of a bend inside an edge it drove
+            # before): no map point, no edge.
             continue
         seen.setdefault(pid, set()).add(truth)
     matches: dict[int, str | None] = {}
