@@ -604,19 +604,12 @@ class MappingNavigator(Navigator):
         if at.goal:
             return STOP_HERE
         i = self._plan_i + 1
-        if self.angled and i < len(plan):
-            # A bend read this time inside the planned edge: on along the line; a bend
-            # of the plan rounded unseen: the plan's next point is the one met.
-            from linefollow_sim.controller.way_angles import beyond_bend, carried, inside_edge
+        if self.angled:  # a bend met or rounded inside the plan (way_angles.plan_bend)
+            from linefollow_sim.controller.way_angles import plan_bend
 
-            inside = inside_edge(self, plan[i - 1], plan[i], ways, at)
+            inside, i = plan_bend(self, plan, i, ways, at)
             if inside:
                 return inside
-            at = carried(self, at)
-            on = self.leaving.get((plan[i], plan[i + 1])) if i + 1 < len(plan) else None
-            if on is not None and beyond_bend(self, plan[i - 1], plan[i], on, at) is not None:
-                self._plan_i = i
-                i += 1
         if i + 1 >= len(plan):
             self.failure = LOST
             self.failure_reason = "fast run: past the plan's last point without an end zone"

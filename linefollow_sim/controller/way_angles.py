@@ -917,6 +917,24 @@ def beyond_bend(nav, prev: int, k, on: float, at) -> float | None:  # noqa: ANN0
     return at.segment_m - edge_m
 
 
+def plan_bend(nav, plan: list, i: int, ways: frozenset, at) -> tuple:  # noqa: ANN001
+    """The fast run at the reading after plan point ``i - 1``: (the way on, ``i``) for a
+    bend read inside the planned edge (:func:`inside_edge`); else ("", the plan index of
+    the point met: ``i + 1`` where the plan's point ``i`` is a bend rounded unseen,
+    :func:`beyond_bend`)."""
+    if i >= len(plan):
+        return "", i
+    inside = inside_edge(nav, plan[i - 1], plan[i], ways, at)
+    if inside:
+        return inside, i
+    at = carried(nav, at)
+    on = nav.leaving.get((plan[i], plan[i + 1])) if i + 1 < len(plan) else None
+    if on is not None and beyond_bend(nav, plan[i - 1], plan[i], on, at) is not None:
+        nav._plan_i = i
+        return "", i + 1
+    return "", i
+
+
 def passed_bend(nav, at):  # noqa: ANN001, ANN201 - MappingNavigator, Arrival
     """Exploring: where the segment just driven rounded a bend the map holds
     (:func:`beyond_bend`), the Point array gets the bend (its index in ``nav.passed``:
