@@ -354,3 +354,30 @@ def test_a_quarter_turn_takes_a_line_only_past_the_angled_ways_in_its_sweep() ->
     assert past_angled_ways(LEFT, frozenset({"+20"}), m45) == m45  # (35: under the least)
     back = past_angled_ways(BACK, frozenset({"+150"}), math.radians(150.0))
     assert deg(back) == pytest.approx(155.0)
+
+
+def _round_the_square(angled: bool, ways_again: frozenset) -> MappingNavigator:
+    """North 0.5 m to P1, read a T (on, right); east, north, west round a 0.4 m square by
+    its three corners, and south 0.4 m back onto P1 along a new edge, reading
+    ``ways_again`` there."""
+    nav = _nav(angled)
+    assert nav.choose(frozenset({STRAIGHT, RIGHT}), _straight(0.0, 0.5, math.pi / 2)) == RIGHT
+    s, x, y = 0.5, 0.0, 0.5
+    for heading in (0.0, math.pi / 2, math.pi):
+        assert nav.choose(frozenset({LEFT}), _straight(s, 0.4, heading, x, y)) == LEFT
+        s, x, y = s + 0.4, x + 0.4 * math.cos(heading), y + 0.4 * math.sin(heading)
+    nav.choose(ways_again, _straight(s, 0.4, -math.pi / 2, x, y))
+    return nav
+
+
+def test_a_known_point_met_again_with_its_ways_misread_is_that_point_on_an_angled_maze() -> None:
+    """Back on P1 from the north, its ways read as a lone right turn (they are left and
+    straight on): on an angled maze, where such misreads happen, a point this near (no
+    other maze point can lie within half the least separation, 6 cm) is P1; on a
+    right-angle maze the ways must agree, as before."""
+    nav = _round_the_square(True, frozenset({RIGHT}))
+    assert nav.point[-1] == 1 and nav.total_points == 5
+    plain = _round_the_square(False, frozenset({RIGHT}))
+    assert plain.point[-1] == 5  # a new point
+    read_right = _round_the_square(False, frozenset({LEFT, STRAIGHT}))
+    assert read_right.point[-1] == 1

@@ -230,7 +230,7 @@ class MappingNavigator(Navigator):
         tolerance (the paper's rule, ``outs`` None), or, with the topology check: never
         ``prev`` itself (the robot just drove a measured edge away from it), ways ``outs``
         that agree, within twice the tolerance capped below the closest two points of a
-        maze may be."""
+        maze may be (on an angled maze, any ways within half that closest distance)."""
         p = self.p
         tol = p.tolerance_m
         wide = min(2.0 * tol, 0.75 * p.point_separation_m)
@@ -250,8 +250,11 @@ class MappingNavigator(Navigator):
 
                 agrees, side = agreement(self.ways[n], outs, arrival_side)
             if outs is not None and p.topology:
-                if not agrees:
-                    continue  # a different kind of point cannot be this one
+                # A different kind of point cannot be this one; on an angled maze, where
+                # a way is misread now and then, one nearer than half the least point
+                # separation (no other point can be) is, whatever its ways read.
+                if not agrees and not (self.angled and d < 0.5 * p.point_separation_m):
+                    continue
                 if self.neighbour.get((n, side), prev) != prev:
                     continue  # that side of it leads somewhere else already
             reach = wide if agrees == 2 else tol
