@@ -23,7 +23,14 @@ off the Point array: consecutive entries are adjacent points (Section IV).
 
 import math
 
-from linefollow_sim.controller.directions import absolute, length, opposite, relative_turn, unit
+from linefollow_sim.controller.directions import (
+    absolute,
+    cyclic,
+    length,
+    opposite,
+    relative_turn,
+    unit,
+)
 from linefollow_sim.controller.navigation import Arrival, Navigator
 from linefollow_sim.controller.params import Param, Params
 from linefollow_sim.controller.planning import (
@@ -401,7 +408,7 @@ class MappingNavigator(Navigator):
         else:
             quarters, (vx, vy) = curve
             coord = (px + vx, py + vy)
-            self.direction = (leave - 1 + quarters) % 4 + 1  # arriving along the curve's end
+            self.direction = cyclic(leave + quarters)  # arriving along the curve's end
             self._quarters += quarters
         if self.angled:
             from linefollow_sim.controller.way_angles import on_axis

@@ -29,6 +29,7 @@ it leaves the right-angle firmware's bytecode as it was (docs/mapping.md).
 
 import math
 
+from linefollow_sim.controller.directions import cyclic
 from linefollow_sim.controller.line_sensor import dark_runs
 from linefollow_sim.controller.vocab import BACK, STOP_HERE, STRAIGHT
 
@@ -230,8 +231,7 @@ def direction_value(angle_rad: float) -> float:
     q = math.fmod(angle_rad / QUARTER, 4.0)
     if q < 0.0:
         q += 4.0
-    v = q + 1.0
-    return 1.0 if v >= 5.0 else v
+    return cyclic(q + 1.0)  # (on the grid of directions.DIRECTION_STEPS)
 
 
 def value_angle(direction: float) -> float:
@@ -461,6 +461,8 @@ def driven_way(nav, prev: int, leave: float, at) -> float | None:  # noqa: ANN00
     line); else the way meant was misread: its value becomes the one measured (a way not
     driven before; one driven before was measured then, so the robot left along a way the
     reading missed: it is added)."""
+    if len(nav.ways[prev]) == 1:
+        return None  # a dead end: turned round, the robot drives back along its one way
     meas = measured_direction(nav, at)
     if meas is None:
         return None
@@ -686,7 +688,7 @@ TOKEN_TOLERANCE_RAD = math.radians(60.0)
 
 def opposite_value(direction: float) -> float:
     """The Direction opposite ``direction`` (the axes' integers kept)."""
-    return (direction + 1) % 4 + 1
+    return cyclic(direction + 2)
 
 
 # Turning further than this from the way arrived along is turning back (the other ways lie
