@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from linefollow_sim.controller.mapping import MappingNavigator, MappingParams, absolute
+from linefollow_sim.controller.mapping import MappingNavigator, MappingParams, absolute, way_key
 from linefollow_sim.controller.navigation import arrival
 from linefollow_sim.controller.vocab import STOP_HERE
 from linefollow_sim.evaluation.grading import true_ways
@@ -62,7 +62,7 @@ def test_coordinates_come_from_segment_lengths_and_directions():
     for name, pid in zip(names, nav.point):
         x, y = nav.coordinate[pid]
         assert (x, y) == pytest.approx(maze.points[name], abs=1e-9)
-    assert DIRECTION_VECTORS[nav.leaving[(0, 1)]] == (0, 1)  # S to A: north
+    assert DIRECTION_VECTORS[nav.heading(0, 1)] == (0, 1)  # S to A: north
 
 
 def test_the_plan_is_the_shortest_path_on_the_map():
@@ -112,7 +112,7 @@ def test_a_point_never_matches_the_one_just_left_nor_reaches_a_neighbour():
 
 def test_a_match_must_have_the_arrival_side_free():
     nav = _cross_grid_nav()
-    nav.neighbour[(2, 4)] = 1  # 2's south side leads to 1
+    nav.neighbour[way_key(2, 4)] = 1  # 2's south side leads to 1
     nav.direction = 2  # arriving heading north: from 2's south side
     assert nav._locate((0.0, 0.62), 0, {1, 2, 3, 4}) is None  # but we come from 0, not 1
     assert nav._locate((0.0, 0.62), 1, {1, 2, 3, 4}) == 2
@@ -156,7 +156,7 @@ def test_mapping_logic_maps_any_generated_maze(size, loops, seed):
         assert ident.setdefault(name, pid) == pid  # one map point per maze point
     assert set(ident) == set(maze.points) and nav.total_points == len(maze.points)
     back = {pid: name for name, pid in ident.items()}
-    mapped = {frozenset((back[a], back[b])) for a, b in nav.edges}
+    mapped = {frozenset((back[k // nav.stride], back[k % nav.stride])) for k in nav.edges}
     assert mapped == {frozenset(e) for e in maze.edges}
     nav.plan()
     assert nav.plan_info["length_m"] == pytest.approx(maze.shortest_path_length_m())

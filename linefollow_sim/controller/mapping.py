@@ -136,6 +136,14 @@ SIDE_STEP_SHARE = 0.06
 CURVE_WEIGHT = 0.25  # loop closure: a curve's dead-reckoned displacement against a straight
 
 
+def way_key(n: int, direction: float) -> object:
+    """The key of point ``n``'s way along ``direction`` in ``neighbour``: the int
+    ``8 n + direction`` along the axes (no heap object on MicroPython, see ``pair``), the
+    pair (n, direction) for a way at another angle (a maze's angled ways)."""
+    i = int(direction)
+    return n * 8 + i if i == direction else (n, direction)
+
+
 class MappingNavigator(Navigator):
     """Explores and maps, then plans and replays the best path (``start_fast_run``).
 
@@ -157,12 +165,18 @@ class MappingNavigator(Navigator):
         self.driven: list = [set()]  # directions driven along, in or out
         self.goal: int | None = None
         self.direction: float = 2  # Direction: the robot's absolute heading
-        self.edges: dict = {}  # (a, b) a < b -> measured lengths
+        # The map's pairs of points are keyed by one int, a * stride + b (:meth:`pair`; no
+        # point number reaches max_points), not by an (a, b) tuple: on MicroPython a tuple
+        # is a heap object, allocated wherever the heap has a hole when the edge is found
+        # and kept to the end, and a few hundred of them scattered through the heap leave
+        # no room for the dicts' tables to grow (docs/hardware.md); a small int is none.
+        self.stride: int = self.p.max_points
+        self.edges: dict = {}  # pair(a, b) a < b -> measured lengths
         self.edge_order: list = []  # the keys of edges, in the order they were found
-        self.leaving: dict = {}  # (a, b) -> direction from a to b
-        self.neighbour: dict = {}  # (a, direction) -> b
+        self.leaving: dict = {}  # pair(a, b) -> direction from a to b
+        self.neighbour: dict = {}  # way_key(a, direction) -> b
         # Curved edges (a segment that turned a quarter turn or more between its points):
-        # (a, b) a < b -> the measured displacement vectors from a to b, map frame.
+        # pair(a, b) a < b -> the measured displacement vectors from a to b, map frame.
         self.curved: dict = {}
         self._frame_rad = 0.0  # odometry heading minus map heading (the encoders' drift)
         # (distance m, map rotation rad, frame rad, weight) of the last straight segments
@@ -184,6 +198,15 @@ class MappingNavigator(Navigator):
         self.angled = False  # (its state in way_angles' functions: _tokens, _arrived, _carry)
 
     # -- arrays ------------------------------------------------------------------------
+    def pair(self, a: int, b: int) -> int:
+        """The key of the pair of points (a, b) in ``edges``, ``curved`` and ``leaving``."""
+        return a * self.stride + b
+
+    def heading(self, a: int, b: int) -> object:
+        """The direction from point ``a`` to its neighbour ``b`` as stored (an int along the
+        axes, a float at other angles), None when they are not neighbours."""
+        return self.leaving.get(a * self.stride + b)
+
     @property
     def total_points(self) -> int:
         return len(self.coordinate)
@@ -199,9 +222,11 @@ class MappingNavigator(Navigator):
         g: dict = {}
         for n in range(self.total_points):
             g[n] = []
-        for a, b in self.edge_order:
-            if (a, b) in self.curved:  # a curve: its cost is the length driven along it
-                lengths = self.edges[(a, b)]
+        stride = self.stride
+        for key in self.edge_order:
+            a, b = key // stride, key % stride
+            if key in self.curved:  # a curve: its cost is the length driven along it
+                lengths = self.edges[key]
                 d = sum(lengths) / len(lengths)
             else:
                 (xa, ya), (xb, yb) = self.coordinate[a], self.coordinate[b]
@@ -251,7 +276,7 @@ class MappingNavigator(Navigator):
             if outs is not None and p.topology:
                 if not agrees:
                     continue  # a different kind of point cannot be this one
-                if self.neighbour.get((n, side), prev) != prev:
+                if self.neighbour.get(way_key(n, side), prev) != prev:
                     continue  # that side of it leads somewhere else already
             reach = wide if agrees == 2 else tol
             if d < reach and d < best_d:
@@ -405,7 +430,7 @@ class MappingNavigator(Navigator):
             self.direction = on_axis(self.direction)  # (way_angles.AXIS_RAD)
         outs = {absolute(self.direction, w) for w in ways} | {opposite(self.direction)}
         # Along an edge already driven the point is that edge's other end (topology check).
-        known = self.neighbour.get((prev, leave)) if self.p.topology else None
+        known = self.neighbour.get(way_key(prev, leave)) if self.p.topology else None
         n = known
         if n is None:
             n = self._locate(coord, prev, outs if self.p.topology else None)
@@ -440,7 +465,7 @@ class MappingNavigator(Navigator):
         self.point.append(n)
         self.driven[prev].add(leave)
         self.driven[n].add(opposite(self.direction))
-        key = (min(prev, n), max(prev, n))
+        key = self.pair(min(prev, n), max(prev, n))
         if key not in self.edges:
             self.edges[key] = []
             self.edge_order.append(key)
@@ -451,10 +476,10 @@ class MappingNavigator(Navigator):
             if key not in self.curved:
                 self.curved[key] = []
             self.curved[key].append(vec)
-        self.leaving[(prev, n)] = leave
-        self.leaving[(n, prev)] = opposite(self.direction)
-        self.neighbour[(prev, leave)] = n
-        self.neighbour[(n, opposite(self.direction))] = prev
+        self.leaving[self.pair(prev, n)] = leave
+        self.leaving[self.pair(n, prev)] = opposite(self.direction)
+        self.neighbour[way_key(prev, leave)] = n
+        self.neighbour[way_key(n, opposite(self.direction))] = prev
         if closes_loop and self.p.loop_closure:
             self._adjust()
         return n
@@ -470,16 +495,18 @@ class MappingNavigator(Navigator):
         sweeps over at most a few hundred edges.
         """
         vectors: list = [[] for _ in range(self.total_points)]
-        for a, b in self.edge_order:
-            if (a, b) in self.curved:  # a curve: its measured displacement, a to b
-                vs = self.curved[(a, b)]
+        stride = self.stride
+        for key in self.edge_order:
+            a, b = key // stride, key % stride
+            if key in self.curved:  # a curve: its measured displacement, a to b
+                vs = self.curved[key]
                 vx = sum(v[0] for v in vs) / len(vs)
                 vy = sum(v[1] for v in vs) / len(vs)
                 vectors[b].append((a, vx, vy, CURVE_WEIGHT))
                 vectors[a].append((b, -vx, -vy, CURVE_WEIGHT))
                 continue
-            lengths = self.edges[(a, b)]
-            d = self.leaving[(a, b)]
+            lengths = self.edges[key]
+            d = self.leaving[key]
             ux, uy = unit(d)
             mean = sum(lengths) / len(lengths)
             vectors[b].append((a, mean * ux, mean * uy, 1.0))  # p_b = p_a + v, weight 1
@@ -530,7 +557,7 @@ class MappingNavigator(Navigator):
         if self._route and self._route[0] == n and len(self._route) > 1:
             # On a trip along known edges: on to the next point of the route.
             self._route.pop(0)
-            return self._leave(n, self.leaving[(n, self._route[0])])
+            return self._leave(n, self.leaving[self.pair(n, self._route[0])])
         self._route = []  # arrived (or somewhere unexpected): decide afresh
         return self._decide(n)
 
@@ -552,7 +579,7 @@ class MappingNavigator(Navigator):
                 self.returning = True
                 home, _ = dijkstra(self.graph(), n, 0)
                 self._route = home[1:]  # like any trip: the points still ahead
-                return self._leave(n, self.leaving[(n, home[1])])
+                return self._leave(n, self.leaving[self.pair(n, home[1])])
             if self.returning and n == 0:
                 # Back on the start (a dead end): the mission turns round, then starts the
                 # fast run, which plans from here.
@@ -561,7 +588,7 @@ class MappingNavigator(Navigator):
                 return BACK
             return STOP_HERE
         self._route = path[1:]
-        return self._leave(n, self.leaving[(n, path[1])])
+        return self._leave(n, self.leaving[self.pair(n, path[1])])
 
     # -- planning and the fast run --------------------------------------------------------
     def plan(self, start: int = 0, model: TimeModel | None = None) -> list:
@@ -578,10 +605,10 @@ class MappingNavigator(Navigator):
         }
         model = model or TimeModel()
         if self.p.objective == "time":
-            path, seconds = fastest_path(g, self.leaving, start, 2, self.goal, model)
+            path, seconds = fastest_path(g, self.leaving, start, 2, self.goal, model, self.stride)
             info["expected_time_s"] = seconds
         else:
-            info["expected_time_s"] = route_time_s(path, g, self.leaving, model)
+            info["expected_time_s"] = route_time_s(path, g, self.leaving, model, self.stride)
         info["path"] = path
         info["length_m"] = sum(edge_length(g, a, b) for a, b in zip(path, path[1:]))
         info["time_model"] = model.as_dict()
@@ -609,12 +636,12 @@ class MappingNavigator(Navigator):
             return BACK
         n, target = plan[i], plan[i + 1]
         # Arrived along the edge from the plan's last point (a curve ends turned).
-        self.direction = opposite(self.leaving[(n, plan[i - 1])])
-        way = relative_turn(self.direction, self.leaving[(n, target)])
+        self.direction = opposite(self.leaving[self.pair(n, plan[i - 1])])
+        way = relative_turn(self.direction, self.leaving[self.pair(n, target)])
         if self.angled:
             from linefollow_sim.controller.way_angles import plan_token
 
-            way = plan_token(self, self.leaving[(n, target)], ways)
+            way = plan_token(self, self.leaving[self.pair(n, target)], ways)
         if way not in ways and not (way[:1] in ("+", "-") and ways):
             self.failure = LOST
             self.failure_reason = (
@@ -622,7 +649,7 @@ class MappingNavigator(Navigator):
             )
             return BACK
         self._plan_i = i
-        return self._leave(n, self.leaving[(n, target)])
+        return self._leave(n, self.leaving[self.pair(n, target)])
 
     def report(self) -> dict:
         return {

@@ -612,7 +612,7 @@ def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) ->
     if nav.ways[n] is outs:  # a new point: its ways are this reading
         return read
     pairing = match_ways(nav.ways[n], outs)
-    arrived = nav.leaving.get((n, prev)) if known is not None else None
+    arrived = nav.heading(n, prev) if known is not None else None
     if arrived is None and pairing is not None:
         arrived = pairing[back]
         if not same_direction(arrived, back, HEADING_CHECK_RAD) and arrived not in nav.driven[n]:
@@ -691,7 +691,7 @@ def no_way_on(nav) -> None:  # noqa: ANN001 - MappingNavigator
     if len(nav.point) < 2:
         return
     n, prev = nav.point[-1], nav.point[-2]
-    back = nav.leaving.get((n, prev))
+    back = nav.heading(n, prev)
     if n == prev or back is None:
         return
     on = opposite_value(back)
