@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from linefollow_sim.controller.mapping import MappingNavigator, MappingParams, absolute, way_key
+from linefollow_sim.controller.mapping import MappingNavigator, MappingParams, absolute
 from linefollow_sim.controller.navigation import arrival
 from linefollow_sim.controller.vocab import STOP_HERE
 from linefollow_sim.evaluation.grading import true_ways
@@ -94,6 +94,8 @@ def _cross_grid_nav(tolerance_m: float = 0.06) -> MappingNavigator:
     nav.ways += [set(cross), set(cross)]
     nav.type += [3, 3]
     nav.driven += [set(), set()]
+    nav.leaving += [{}, {}]
+    nav.neighbour += [{}, {}]
     return nav
 
 
@@ -112,7 +114,7 @@ def test_a_point_never_matches_the_one_just_left_nor_reaches_a_neighbour():
 
 def test_a_match_must_have_the_arrival_side_free():
     nav = _cross_grid_nav()
-    nav.neighbour[way_key(2, 4)] = 1  # 2's south side leads to 1
+    nav.neighbour[2][4] = 1  # 2's south side leads to 1
     nav.direction = 2  # arriving heading north: from 2's south side
     assert nav._locate((0.0, 0.62), 0, {1, 2, 3, 4}) is None  # but we come from 0, not 1
     assert nav._locate((0.0, 0.62), 1, {1, 2, 3, 4}) == 2

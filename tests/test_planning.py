@@ -82,12 +82,12 @@ def test_fastest_path_avoids_turns_a_shorter_path_pays_for():
     # 0 -> 5 straight north, 3.0 m; or a staircase 0 -> 1 -> 2 -> 3 -> 4 -> 5 of 2.6 m with
     # four turns. At 0.5 m/s and 0.6 s a turn the straight line wins by time.
     graph = {n: {} for n in range(6)}
-    heading = {}
+    heading = {n: {} for n in range(6)}
 
     def edge(a, b, length, d):
         graph[a][b] = graph[b][a] = length
-        heading[(a, b)] = d
-        heading[(b, a)] = (d + 1) % 4 + 1
+        heading[a][b] = d
+        heading[b][a] = (d + 1) % 4 + 1
 
     edge(0, 5, 3.0, 2)
     edge(0, 1, 0.65, 1)

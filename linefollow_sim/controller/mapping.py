@@ -136,14 +136,6 @@ SIDE_STEP_SHARE = 0.06
 CURVE_WEIGHT = 0.25  # loop closure: a curve's dead-reckoned displacement against a straight
 
 
-def way_key(n: int, direction: float) -> object:
-    """The key of point ``n``'s way along ``direction`` in ``neighbour``: the int
-    ``8 n + direction`` along the axes (no heap object on MicroPython, see ``pair``), the
-    pair (n, direction) for a way at another angle (a maze's angled ways)."""
-    i = int(direction)
-    return n * 8 + i if i == direction else (n, direction)
-
-
 class MappingNavigator(Navigator):
     """Explores and maps, then plans and replays the best path (``start_fast_run``).
 
@@ -170,11 +162,14 @@ class MappingNavigator(Navigator):
         # is a heap object, allocated wherever the heap has a hole when the edge is found
         # and kept to the end, and a few hundred of them scattered through the heap leave
         # no room for the dicts' tables to grow (docs/hardware.md); a small int is none.
+        # What grows with every edge is kept by point where it can be (``leaving``,
+        # ``neighbour``): a few small tables, where one dict over the map would need one
+        # table of kilobytes in one piece each time it grows.
         self.stride: int = self.p.max_points
         self.edges: dict = {}  # pair(a, b) a < b -> measured lengths
         self.edge_order: list = []  # the keys of edges, in the order they were found
-        self.leaving: dict = {}  # pair(a, b) -> direction from a to b
-        self.neighbour: dict = {}  # way_key(a, direction) -> b
+        self.leaving: list = [{}]  # by point a: {b: direction from a to b}
+        self.neighbour: list = [{}]  # by point a: {direction: b}
         # Curved edges (a segment that turned a quarter turn or more between its points):
         # pair(a, b) a < b -> the measured displacement vectors from a to b, map frame.
         self.curved: dict = {}
@@ -199,13 +194,13 @@ class MappingNavigator(Navigator):
 
     # -- arrays ------------------------------------------------------------------------
     def pair(self, a: int, b: int) -> int:
-        """The key of the pair of points (a, b) in ``edges``, ``curved`` and ``leaving``."""
+        """The key of the pair of points (a, b) in ``edges`` and ``curved``."""
         return a * self.stride + b
 
     def heading(self, a: int, b: int) -> object:
         """The direction from point ``a`` to its neighbour ``b`` as stored (an int along the
         axes, a float at other angles), None when they are not neighbours."""
-        return self.leaving.get(a * self.stride + b)
+        return self.leaving[a].get(b)
 
     @property
     def total_points(self) -> int:
@@ -276,7 +271,7 @@ class MappingNavigator(Navigator):
             if outs is not None and p.topology:
                 if not agrees:
                     continue  # a different kind of point cannot be this one
-                if self.neighbour.get(way_key(n, side), prev) != prev:
+                if self.neighbour[n].get(side, prev) != prev:
                     continue  # that side of it leads somewhere else already
             reach = wide if agrees == 2 else tol
             if d < reach and d < best_d:
@@ -430,7 +425,7 @@ class MappingNavigator(Navigator):
             self.direction = on_axis(self.direction)  # (way_angles.AXIS_RAD)
         outs = {absolute(self.direction, w) for w in ways} | {opposite(self.direction)}
         # Along an edge already driven the point is that edge's other end (topology check).
-        known = self.neighbour.get(way_key(prev, leave)) if self.p.topology else None
+        known = self.neighbour[prev].get(leave) if self.p.topology else None
         n = known
         if n is None:
             n = self._locate(coord, prev, outs if self.p.topology else None)
@@ -455,6 +450,8 @@ class MappingNavigator(Navigator):
             self.type.append(len(ways))
             self.ways.append(outs)
             self.driven.append(set())
+            self.leaving.append({})
+            self.neighbour.append({})
         if at.goal:
             self.goal = n
         if self.angled:
@@ -476,10 +473,10 @@ class MappingNavigator(Navigator):
             if key not in self.curved:
                 self.curved[key] = []
             self.curved[key].append(vec)
-        self.leaving[self.pair(prev, n)] = leave
-        self.leaving[self.pair(n, prev)] = opposite(self.direction)
-        self.neighbour[way_key(prev, leave)] = n
-        self.neighbour[way_key(n, opposite(self.direction))] = prev
+        self.leaving[prev][n] = leave
+        self.leaving[n][prev] = opposite(self.direction)
+        self.neighbour[prev][leave] = n
+        self.neighbour[n][opposite(self.direction)] = prev
         if closes_loop and self.p.loop_closure:
             self._adjust()
         return n
@@ -506,7 +503,7 @@ class MappingNavigator(Navigator):
                 vectors[a].append((b, -vx, -vy, CURVE_WEIGHT))
                 continue
             lengths = self.edges[key]
-            d = self.leaving[key]
+            d = self.leaving[a][b]
             ux, uy = unit(d)
             mean = sum(lengths) / len(lengths)
             vectors[b].append((a, mean * ux, mean * uy, 1.0))  # p_b = p_a + v, weight 1
@@ -557,7 +554,7 @@ class MappingNavigator(Navigator):
         if self._route and self._route[0] == n and len(self._route) > 1:
             # On a trip along known edges: on to the next point of the route.
             self._route.pop(0)
-            return self._leave(n, self.leaving[self.pair(n, self._route[0])])
+            return self._leave(n, self.leaving[n][self._route[0]])
         self._route = []  # arrived (or somewhere unexpected): decide afresh
         return self._decide(n)
 
@@ -579,7 +576,7 @@ class MappingNavigator(Navigator):
                 self.returning = True
                 home, _ = dijkstra(self.graph(), n, 0)
                 self._route = home[1:]  # like any trip: the points still ahead
-                return self._leave(n, self.leaving[self.pair(n, home[1])])
+                return self._leave(n, self.leaving[n][home[1]])
             if self.returning and n == 0:
                 # Back on the start (a dead end): the mission turns round, then starts the
                 # fast run, which plans from here.
@@ -588,7 +585,7 @@ class MappingNavigator(Navigator):
                 return BACK
             return STOP_HERE
         self._route = path[1:]
-        return self._leave(n, self.leaving[self.pair(n, path[1])])
+        return self._leave(n, self.leaving[n][path[1]])
 
     # -- planning and the fast run --------------------------------------------------------
     def plan(self, start: int = 0, model: TimeModel | None = None) -> list:
@@ -605,10 +602,10 @@ class MappingNavigator(Navigator):
         }
         model = model or TimeModel()
         if self.p.objective == "time":
-            path, seconds = fastest_path(g, self.leaving, start, 2, self.goal, model, self.stride)
+            path, seconds = fastest_path(g, self.leaving, start, 2, self.goal, model)
             info["expected_time_s"] = seconds
         else:
-            info["expected_time_s"] = route_time_s(path, g, self.leaving, model, self.stride)
+            info["expected_time_s"] = route_time_s(path, g, self.leaving, model)
         info["path"] = path
         info["length_m"] = sum(edge_length(g, a, b) for a, b in zip(path, path[1:]))
         info["time_model"] = model.as_dict()
@@ -636,12 +633,12 @@ class MappingNavigator(Navigator):
             return BACK
         n, target = plan[i], plan[i + 1]
         # Arrived along the edge from the plan's last point (a curve ends turned).
-        self.direction = opposite(self.leaving[self.pair(n, plan[i - 1])])
-        way = relative_turn(self.direction, self.leaving[self.pair(n, target)])
+        self.direction = opposite(self.leaving[n][plan[i - 1]])
+        way = relative_turn(self.direction, self.leaving[n][target])
         if self.angled:
             from linefollow_sim.controller.way_angles import plan_token
 
-            way = plan_token(self, self.leaving[self.pair(n, target)], ways)
+            way = plan_token(self, self.leaving[n][target], ways)
         if way not in ways and not (way[:1] in ("+", "-") and ways):
             self.failure = LOST
             self.failure_reason = (
@@ -649,7 +646,7 @@ class MappingNavigator(Navigator):
             )
             return BACK
         self._plan_i = i
-        return self._leave(n, self.leaving[self.pair(n, target)])
+        return self._leave(n, self.leaving[n][target])
 
     def report(self) -> dict:
         return {

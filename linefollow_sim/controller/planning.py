@@ -152,18 +152,17 @@ def nearest(graph: dict, start: int, wanted: set) -> tuple:
 
 def fastest_path(
     graph: dict,
-    headings: dict,
+    headings: list | dict,
     start: int,
     start_heading: int,
     goal: int,
     model: TimeModel,
-    stride: int = 0,
 ) -> tuple:
     """Shortest-time path over (point, arrival heading) states: (points, seconds).
 
-    ``headings[(a, b)]`` is the absolute direction in which one leaves a for b (with a
-    ``stride``: ``headings[a * stride + b]``, the mapping's keys). At every point but the
-    start the robot pays the turn from its arrival heading to its leaving one.
+    ``headings[a][b]`` is the absolute direction in which one leaves a for b (by point:
+    the mapping's ``leaving``). At every point but the start the robot pays the turn from
+    its arrival heading to its leaving one.
     """
     best = {(start, start_heading): 0.0}
     prev: dict = {}
@@ -178,11 +177,11 @@ def fastest_path(
             return [p for p, _ in _path(prev, state)], t
         done.add(state)
         for m, edge_m in graph.get(n, ()):
-            out = headings[n * stride + m if stride else (n, m)]
+            out = headings[n][m]
             at_start = state == (start, start_heading)  # facing along the start's edge
             turn = 0.0 if at_start else model.turn_cost_s(relative_turn(hd, out))
             nt = t + turn + edge_m / model.cruise_mps
-            back = headings.get(m * stride + n if stride else (m, n))
+            back = headings[m].get(n)
             nxt = (m, out if back is None else (back + 1) % 4 + 1)  # arriving: a curve turns
             if nt < best.get(nxt, math.inf):
                 best[nxt] = nt
@@ -191,19 +190,17 @@ def fastest_path(
     return [], math.inf
 
 
-def route_time_s(
-    path: list, graph: dict, headings: dict, model: TimeModel, stride: int = 0
-) -> float:
+def route_time_s(path: list, graph: dict, headings: list | dict, model: TimeModel) -> float:
     """Expected seconds to drive ``path`` with ``model`` (the same costs and keys as
     fastest_path)."""
     total = 0.0
     heading = 2  # the robot starts heading north
     for i in range(len(path) - 1):
         a, b = path[i], path[i + 1]
-        out = headings[a * stride + b if stride else (a, b)]
+        out = headings[a][b]
         if i > 0:
             total += model.turn_cost_s(relative_turn(heading, out))
         total += edge_length(graph, a, b) / model.cruise_mps
-        back = headings.get(b * stride + a if stride else (b, a))
+        back = headings[b].get(a)
         heading = out if back is None else (back + 1) % 4 + 1  # the arrival heading
     return total
