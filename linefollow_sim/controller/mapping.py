@@ -21,7 +21,9 @@ so far) that has one; when no point has, mapping is finished. The adjacency list
 off the Point array: consecutive entries are adjacent points (Section IV).
 """
 
+import gc
 import math
+import sys
 
 from linefollow_sim.controller.directions import absolute, length, opposite, relative_turn, unit
 from linefollow_sim.controller.navigation import Arrival, Navigator
@@ -123,6 +125,14 @@ class MappingParams(Params):
     max_points: int
 
 
+# MicroPython: the garbage collected before each point's map entries are made. Until a
+# collection frees the ticks' garbage, MicroPython allocates from the lowest block still
+# free, further up the heap with every tick; right after one, from the lowest hole. The
+# map's entries, kept to the end of the run, then lie packed low, not one every few dozen
+# blocks all the way up (which left no room in one piece for what grows). A collection a
+# point met, where the filling heap brings one every few dozen ticks anyway (the 11x11
+# map allocates 1.5 kB a tick); CPython (the simulator) never collects here.
+COLLECT_ON_ARRIVAL = sys.implementation.name == "micropython"
 FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted over
 MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
@@ -390,6 +400,8 @@ class MappingNavigator(Navigator):
         return ref + f0 + k * (rotation_rad - h0) + r * (s_m - s0)
 
     def _arrive(self, ways: frozenset, at: Arrival) -> int:
+        if COLLECT_ON_ARRIVAL:
+            gc.collect()
         prev = self.point[-1]
         dx, dy = unit(self.direction)
         px, py = self.coordinate[prev]
@@ -524,7 +536,14 @@ class MappingNavigator(Navigator):
                 coords[n][0], coords[n][1] = x, y
             if moved < 1e-4:  # 0.1 mm: far below what the map can resolve
                 break
-        self.coordinate = [(x, y) for x, y in coords]
+        if COLLECT_ON_ARRIVAL:
+            # MicroPython: the last sweep's floats lie wherever its garbage left holes, all
+            # over the heap, to the next loop's closing; made again (x 1.0: the same
+            # value, a new float) after a collection, they lie together.
+            gc.collect()
+            self.coordinate = [(x * 1.0, y * 1.0) for x, y in coords]
+        else:
+            self.coordinate = [(x, y) for x, y in coords]
 
     def _leave(self, n: int, direction: float) -> str:
         if self.angled:  # ways at any angle, as the robot reads them now
