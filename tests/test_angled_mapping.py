@@ -111,7 +111,7 @@ def test_a_sharp_corner_s_overhang_is_no_point() -> None:
     # edge already driven, whose length is the segment less the overhang.
     nav.choose(frozenset(), _straight(0.52, 0.52, -math.pi / 2, 0.0, 0.52))
     assert nav.point[-1] == 0
-    assert abs(nav.edges[nav.pair(0, 1)][-1] - 0.5) < 1e-9
+    assert abs(nav.edges[0 * nav.stride + 1][-1] - 0.5) < 1e-9
 
 
 def test_a_junction_read_again_right_after_a_turn_is_the_same_point() -> None:

@@ -167,8 +167,8 @@ class MappingNavigator(Navigator):
         self.driven: list = [set()]  # directions driven along, in or out
         self.goal: int | None = None
         self.direction: float = 2  # Direction: the robot's absolute heading
-        # The map's pairs of points are keyed by one int, a * stride + b (:meth:`pair`; no
-        # point number reaches max_points), not by an (a, b) tuple: on MicroPython a tuple
+        # The map's edges are keyed by one int, a * stride + b (no point number reaches
+        # max_points), not by an (a, b) tuple: on MicroPython a tuple
         # is a heap object, allocated wherever the heap has a hole when the edge is found
         # and kept to the end, and a few hundred of them scattered through the heap leave
         # no room for the dicts' tables to grow (docs/hardware.md); a small int is none.
@@ -176,12 +176,12 @@ class MappingNavigator(Navigator):
         # ``neighbour``): a few small tables, where one dict over the map would need one
         # table of kilobytes in one piece each time it grows.
         self.stride: int = self.p.max_points
-        self.edges: dict = {}  # pair(a, b) a < b -> measured lengths
+        self.edges: dict = {}  # a * stride + b, a < b -> measured lengths
         self.edge_order: list = []  # the keys of edges, in the order they were found
         self.leaving: list = [{}]  # by point a: {b: direction from a to b}
         self.neighbour: list = [{}]  # by point a: {direction: b}
         # Curved edges (a segment that turned a quarter turn or more between its points):
-        # pair(a, b) a < b -> the measured displacement vectors from a to b, map frame.
+        # a * stride + b, a < b -> the measured displacement vectors from a to b, map frame.
         self.curved: dict = {}
         self._frame_rad = 0.0  # odometry heading minus map heading (the encoders' drift)
         # (distance m, map rotation rad, frame rad, weight) of the last straight segments
@@ -203,10 +203,6 @@ class MappingNavigator(Navigator):
         self.angled = False  # (its state in way_angles' functions: _tokens, _arrived, _carry)
 
     # -- arrays ------------------------------------------------------------------------
-    def pair(self, a: int, b: int) -> int:
-        """The key of the pair of points (a, b) in ``edges`` and ``curved``."""
-        return a * self.stride + b
-
     def heading(self, a: int, b: int) -> object:
         """The direction from point ``a`` to its neighbour ``b`` as stored (an int along the
         axes, a float at other angles), None when they are not neighbours."""
@@ -474,7 +470,7 @@ class MappingNavigator(Navigator):
         self.point.append(n)
         self.driven[prev].add(leave)
         self.driven[n].add(opposite(self.direction))
-        key = self.pair(min(prev, n), max(prev, n))
+        key = min(prev, n) * self.stride + max(prev, n)
         if key not in self.edges:
             self.edges[key] = []
             self.edge_order.append(key)
@@ -538,12 +534,10 @@ class MappingNavigator(Navigator):
                 break
         if COLLECT_ON_ARRIVAL:
             # MicroPython: the last sweep's floats lie wherever its garbage left holes, all
-            # over the heap, to the next loop's closing; made again (x 1.0: the same
-            # value, a new float) after a collection, they lie together.
+            # over the heap, to the next loop's closing; made again after a collection
+            # (x 1.0: the same value, a new float), they lie together.
             gc.collect()
-            self.coordinate = [(x * 1.0, y * 1.0) for x, y in coords]
-        else:
-            self.coordinate = [(x, y) for x, y in coords]
+        self.coordinate = [(x * 1.0, y * 1.0) for x, y in coords]
 
     def _leave(self, n: int, direction: float) -> str:
         if self.angled:  # ways at any angle, as the robot reads them now

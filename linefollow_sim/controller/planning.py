@@ -45,12 +45,10 @@ class TimeModel:
             self.cruise_mps = self._cruise[0] / self._cruise[1]
 
     def add_turn(self, turn: str, seconds: float) -> None:
-        samples = self._samples.get(turn)
-        if samples is None:
-            # The values themselves in one buffer (a double holds MicroPython's single
-            # float exactly): a list would keep every sample's float object, each made
-            # wherever the heap had a hole at the turn's end, to the end of the run.
-            samples = self._samples[turn] = array("d")
+        # The values themselves in one buffer (a double holds MicroPython's single float
+        # exactly): a list would keep every sample's float object, each made wherever the
+        # heap had a hole at the turn's end, to the end of the run.
+        samples = self._samples.setdefault(turn, array("d"))
         samples.append(seconds)
         mean = sum(samples) / len(samples)
         if turn == STRAIGHT:
