@@ -21,7 +21,9 @@ so far) that has one; when no point has, mapping is finished. The adjacency list
 off the Point array: consecutive entries are adjacent points (Section IV).
 """
 
+import gc
 import math
+import sys
 
 from linefollow_sim.controller.directions import (
     absolute,
@@ -130,6 +132,14 @@ class MappingParams(Params):
     max_points: int
 
 
+# MicroPython: the garbage collected before each point's map entries are made. Until a
+# collection frees the ticks' garbage, MicroPython allocates from the lowest block still
+# free, further up the heap with every tick; right after one, from the lowest hole. The
+# map's entries, kept to the end of the run, then lie packed low, not one every few dozen
+# blocks all the way up (which left no room in one piece for what grows). A collection a
+# point met, where the filling heap brings one every few dozen ticks anyway (the 11x11
+# map allocates 1.5 kB a tick); CPython (the simulator) never collects here.
+COLLECT_ON_ARRIVAL = sys.implementation.name == "micropython"
 FRAME_SAMPLES = 12  # straight segments the encoders' heading drift is fitted over
 MAX_DRIFT_PER_M = 0.3  # rad/m: beyond a 2.5 % wheel mismatch, a fit is noise
 MAX_TURN_ERROR = 0.1  # rad/rad: beyond a 10 % wheel base error, a fit is noise
@@ -165,12 +175,21 @@ class MappingNavigator(Navigator):
         self.driven: list = [set()]  # directions driven along, in or out
         self.goal: int | None = None
         self.direction: float = 2  # Direction: the robot's absolute heading
-        self.edges: dict = {}  # (a, b) a < b -> measured lengths
+        # The map's edges are keyed by one int, a * stride + b (no point number reaches
+        # max_points), not by an (a, b) tuple: on MicroPython a tuple
+        # is a heap object, allocated wherever the heap has a hole when the edge is found
+        # and kept to the end, and a few hundred of them scattered through the heap leave
+        # no room for the dicts' tables to grow (docs/hardware.md); a small int is none.
+        # What grows with every edge is kept by point where it can be (``leaving``,
+        # ``neighbour``): a few small tables, where one dict over the map would need one
+        # table of kilobytes in one piece each time it grows.
+        self.stride: int = self.p.max_points
+        self.edges: dict = {}  # a * stride + b, a < b -> measured lengths
         self.edge_order: list = []  # the keys of edges, in the order they were found
-        self.leaving: dict = {}  # (a, b) -> direction from a to b
-        self.neighbour: dict = {}  # (a, direction) -> b
+        self.leaving: list = [{}]  # by point a: {b: direction from a to b}
+        self.neighbour: list = [{}]  # by point a: {direction: b}
         # Curved edges (a segment that turned a quarter turn or more between its points):
-        # (a, b) a < b -> the measured displacement vectors from a to b, map frame.
+        # a * stride + b, a < b -> the measured displacement vectors from a to b, map frame.
         self.curved: dict = {}
         self._frame_rad = 0.0  # odometry heading minus map heading (the encoders' drift)
         # (distance m, map rotation rad, frame rad, weight) of the last straight segments
@@ -192,6 +211,11 @@ class MappingNavigator(Navigator):
         self.angled = False  # (its state in way_angles' functions: _tokens, _arrived, _carry)
 
     # -- arrays ------------------------------------------------------------------------
+    def heading(self, a: int, b: int) -> object:
+        """The direction from point ``a`` to its neighbour ``b`` as stored (an int along the
+        axes, a float at other angles), None when they are not neighbours."""
+        return self.leaving[a].get(b)
+
     @property
     def total_points(self) -> int:
         return len(self.coordinate)
@@ -207,9 +231,11 @@ class MappingNavigator(Navigator):
         g: dict = {}
         for n in range(self.total_points):
             g[n] = []
-        for a, b in self.edge_order:
-            if (a, b) in self.curved:  # a curve: its cost is the length driven along it
-                lengths = self.edges[(a, b)]
+        stride = self.stride
+        for key in self.edge_order:
+            a, b = key // stride, key % stride
+            if key in self.curved:  # a curve: its cost is the length driven along it
+                lengths = self.edges[key]
                 d = sum(lengths) / len(lengths)
             else:
                 (xa, ya), (xb, yb) = self.coordinate[a], self.coordinate[b]
@@ -262,7 +288,7 @@ class MappingNavigator(Navigator):
                 # separation (no other point can be) is, whatever its ways read.
                 if not agrees and not (self.angled and d < 0.5 * p.point_separation_m):
                     continue
-                if self.neighbour.get((n, side), prev) != prev:
+                if self.neighbour[n].get(side, prev) != prev:
                     continue  # that side of it leads somewhere else already
             reach = wide if agrees == 2 else tol
             if d < reach and d < best_d:
@@ -381,6 +407,8 @@ class MappingNavigator(Navigator):
         return ref + f0 + k * (rotation_rad - h0) + r * (s_m - s0)
 
     def _arrive(self, ways: frozenset, at: Arrival) -> int:
+        if COLLECT_ON_ARRIVAL:
+            gc.collect()
         prev = self.point[-1]
         dx, dy = unit(self.direction)
         px, py = self.coordinate[prev]
@@ -416,7 +444,7 @@ class MappingNavigator(Navigator):
             self.direction = on_axis(self.direction)  # (way_angles.AXIS_RAD)
         outs = {absolute(self.direction, w) for w in ways} | {opposite(self.direction)}
         # Along an edge already driven the point is that edge's other end (topology check).
-        known = self.neighbour.get((prev, leave)) if self.p.topology else None
+        known = self.neighbour[prev].get(leave) if self.p.topology else None
         n = known
         if n is None:
             n = self._locate(coord, prev, outs if self.p.topology else None)
@@ -441,6 +469,8 @@ class MappingNavigator(Navigator):
             self.type.append(len(ways))
             self.ways.append(outs)
             self.driven.append(set())
+            self.leaving.append({})
+            self.neighbour.append({})
         if at.goal:
             self.goal = n
         if self.angled:
@@ -451,7 +481,7 @@ class MappingNavigator(Navigator):
         self.point.append(n)
         self.driven[prev].add(leave)
         self.driven[n].add(opposite(self.direction))
-        key = (min(prev, n), max(prev, n))
+        key = min(prev, n) * self.stride + max(prev, n)
         if key not in self.edges:
             self.edges[key] = []
             self.edge_order.append(key)
@@ -462,10 +492,10 @@ class MappingNavigator(Navigator):
             if key not in self.curved:
                 self.curved[key] = []
             self.curved[key].append(vec)
-        self.leaving[(prev, n)] = leave
-        self.leaving[(n, prev)] = opposite(self.direction)
-        self.neighbour[(prev, leave)] = n
-        self.neighbour[(n, opposite(self.direction))] = prev
+        self.leaving[prev][n] = leave
+        self.leaving[n][prev] = opposite(self.direction)
+        self.neighbour[prev][leave] = n
+        self.neighbour[n][opposite(self.direction)] = prev
         if closes_loop and self.p.loop_closure:
             self._adjust()
         return n
@@ -481,16 +511,18 @@ class MappingNavigator(Navigator):
         sweeps over at most a few hundred edges.
         """
         vectors: list = [[] for _ in range(self.total_points)]
-        for a, b in self.edge_order:
-            if (a, b) in self.curved:  # a curve: its measured displacement, a to b
-                vs = self.curved[(a, b)]
+        stride = self.stride
+        for key in self.edge_order:
+            a, b = key // stride, key % stride
+            if key in self.curved:  # a curve: its measured displacement, a to b
+                vs = self.curved[key]
                 vx = sum(v[0] for v in vs) / len(vs)
                 vy = sum(v[1] for v in vs) / len(vs)
                 vectors[b].append((a, vx, vy, CURVE_WEIGHT))
                 vectors[a].append((b, -vx, -vy, CURVE_WEIGHT))
                 continue
-            lengths = self.edges[(a, b)]
-            d = self.leaving[(a, b)]
+            lengths = self.edges[key]
+            d = self.leaving[a][b]
             ux, uy = unit(d)
             mean = sum(lengths) / len(lengths)
             vectors[b].append((a, mean * ux, mean * uy, 1.0))  # p_b = p_a + v, weight 1
@@ -511,7 +543,12 @@ class MappingNavigator(Navigator):
                 coords[n][0], coords[n][1] = x, y
             if moved < 1e-4:  # 0.1 mm: far below what the map can resolve
                 break
-        self.coordinate = [(x, y) for x, y in coords]
+        if COLLECT_ON_ARRIVAL:
+            # MicroPython: the last sweep's floats lie wherever its garbage left holes, all
+            # over the heap, to the next loop's closing; made again after a collection
+            # (x 1.0: the same value, a new float), they lie together.
+            gc.collect()
+        self.coordinate = [(x * 1.0, y * 1.0) for x, y in coords]
 
     def _leave(self, n: int, direction: float) -> str:
         if self.angled:  # ways at any angle, as the robot reads them now
@@ -541,7 +578,7 @@ class MappingNavigator(Navigator):
         if self._route and self._route[0] == n and len(self._route) > 1:
             # On a trip along known edges: on to the next point of the route.
             self._route.pop(0)
-            return self._leave(n, self.leaving[(n, self._route[0])])
+            return self._leave(n, self.leaving[n][self._route[0]])
         self._route = []  # arrived (or somewhere unexpected): decide afresh
         return self._decide(n)
 
@@ -563,7 +600,7 @@ class MappingNavigator(Navigator):
                 self.returning = True
                 home, _ = dijkstra(self.graph(), n, 0)
                 self._route = home[1:]  # like any trip: the points still ahead
-                return self._leave(n, self.leaving[(n, home[1])])
+                return self._leave(n, self.leaving[n][home[1]])
             if self.returning and n == 0:
                 # Back on the start (a dead end): the mission turns round, then starts the
                 # fast run, which plans from here.
@@ -572,7 +609,7 @@ class MappingNavigator(Navigator):
                 return BACK
             return STOP_HERE
         self._route = path[1:]
-        return self._leave(n, self.leaving[(n, path[1])])
+        return self._leave(n, self.leaving[n][path[1]])
 
     # -- planning and the fast run --------------------------------------------------------
     def plan(self, start: int = 0, model: TimeModel | None = None) -> list:
@@ -626,12 +663,12 @@ class MappingNavigator(Navigator):
             return BACK
         n, target = plan[i], plan[i + 1]
         # Arrived along the edge from the plan's last point (a curve ends turned).
-        self.direction = opposite(self.leaving[(n, plan[i - 1])])
-        way = relative_turn(self.direction, self.leaving[(n, target)])
+        self.direction = opposite(self.leaving[n][plan[i - 1]])
+        way = relative_turn(self.direction, self.leaving[n][target])
         if self.angled:
             from linefollow_sim.controller.way_angles import plan_token
 
-            way = plan_token(self, self.leaving[(n, target)], ways)
+            way = plan_token(self, self.leaving[n][target], ways)
         if way not in ways and not (way[:1] in ("+", "-") and ways):
             self.failure = LOST
             self.failure_reason = (
@@ -639,7 +676,7 @@ class MappingNavigator(Navigator):
             )
             return BACK
         self._plan_i = i
-        return self._leave(n, self.leaving[(n, target)])
+        return self._leave(n, self.leaving[n][target])
 
     def report(self) -> dict:
         return {

@@ -19,6 +19,7 @@ answers against networkx.
 
 import heapq
 import math
+from array import array
 
 from linefollow_sim.controller.directions import length, relative_turn
 from linefollow_sim.controller.vocab import BACK, LEFT, RIGHT, STRAIGHT
@@ -44,7 +45,10 @@ class TimeModel:
             self.cruise_mps = self._cruise[0] / self._cruise[1]
 
     def add_turn(self, turn: str, seconds: float) -> None:
-        samples = self._samples.setdefault(turn, [])
+        # The values themselves in one buffer (a double holds MicroPython's single float
+        # exactly): a list would keep every sample's float object, each made wherever the
+        # heap had a hole at the turn's end, to the end of the run.
+        samples = self._samples.setdefault(turn, array("d"))
         samples.append(seconds)
         mean = sum(samples) / len(samples)
         if turn == STRAIGHT:
@@ -152,7 +156,7 @@ def nearest(graph: dict, start: int, wanted: set) -> tuple:
 
 def fastest_path(
     graph: dict,
-    headings: dict,
+    headings: list | dict,
     start: int,
     start_heading: int,
     goal: int,
@@ -160,8 +164,9 @@ def fastest_path(
 ) -> tuple:
     """Shortest-time path over (point, arrival heading) states: (points, seconds).
 
-    ``headings[(a, b)]`` is the absolute direction in which one leaves a for b. At every
-    point but the start the robot pays the turn from its arrival heading to its leaving one.
+    ``headings[a][b]`` is the absolute direction in which one leaves a for b (by point:
+    the mapping's ``leaving``). At every point but the start the robot pays the turn from
+    its arrival heading to its leaving one.
     """
     best = {(start, start_heading): 0.0}
     prev: dict = {}
@@ -176,11 +181,11 @@ def fastest_path(
             return [p for p, _ in _path(prev, state)], t
         done.add(state)
         for m, edge_m in graph.get(n, ()):
-            out = headings[(n, m)]
+            out = headings[n][m]
             at_start = state == (start, start_heading)  # facing along the start's edge
             turn = 0.0 if at_start else model.turn_cost_s(relative_turn(hd, out))
             nt = t + turn + edge_m / model.cruise_mps
-            back = headings.get((m, n))
+            back = headings[m].get(n)
             nxt = (m, out if back is None else (back + 1) % 4 + 1)  # arriving: a curve turns
             if nt < best.get(nxt, math.inf):
                 best[nxt] = nt
@@ -189,16 +194,17 @@ def fastest_path(
     return [], math.inf
 
 
-def route_time_s(path: list, graph: dict, headings: dict, model: TimeModel) -> float:
-    """Expected seconds to drive ``path`` with ``model`` (the same costs as fastest_path)."""
+def route_time_s(path: list, graph: dict, headings: list | dict, model: TimeModel) -> float:
+    """Expected seconds to drive ``path`` with ``model`` (the same costs and keys as
+    fastest_path)."""
     total = 0.0
     heading = 2  # the robot starts heading north
     for i in range(len(path) - 1):
         a, b = path[i], path[i + 1]
-        out = headings[(a, b)]
+        out = headings[a][b]
         if i > 0:
             total += model.turn_cost_s(relative_turn(heading, out))
         total += edge_length(graph, a, b) / model.cruise_mps
-        back = headings.get((b, a))
+        back = headings[b].get(a)
         heading = out if back is None else (back + 1) % 4 + 1  # the arrival heading
     return total

@@ -642,7 +642,7 @@ def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) ->
     if nav.ways[n] is outs:  # a new point: its ways are this reading
         return read
     pairing = match_ways(nav.ways[n], outs)
-    arrived = nav.leaving.get((n, prev)) if known is not None else None
+    arrived = nav.heading(n, prev) if known is not None else None
     if arrived is None and pairing is not None:
         arrived = pairing[back]
         if not same_direction(arrived, back, HEADING_CHECK_RAD) and arrived not in nav.driven[n]:
@@ -721,7 +721,7 @@ def no_way_on(nav) -> None:  # noqa: ANN001 - MappingNavigator
     if len(nav.point) < 2:
         return
     n, prev = nav.point[-1], nav.point[-2]
-    back = nav.leaving.get((n, prev))
+    back = nav.heading(n, prev)
     if n == prev or back is None:
         return
     on = opposite_value(back)
@@ -856,7 +856,7 @@ def inside_edge(nav, prev: int, known, ways: frozenset, at) -> str:  # noqa: ANN
     into the next segment (:func:`carried`), so the edge keeps its whole length."""
     if known is None:
         return ""
-    lengths = nav.edges.get((min(prev, known), max(prev, known)))
+    lengths = nav.edges.get(min(prev, known) * nav.stride + max(prev, known))
     if not lengths:
         return ""
     edge_m = sum(lengths) / len(lengths)
@@ -877,7 +877,7 @@ def named_again(nav, ways: frozenset, at) -> tuple:  # noqa: ANN001 - MappingNav
         return BACK, at
     if ways and not at.goal and len(nav.point) > 1:
         prev = nav.point[-1]
-        inside = inside_edge(nav, prev, nav.neighbour.get((prev, nav.direction)), ways, at)
+        inside = inside_edge(nav, prev, nav.neighbour[prev].get(nav.direction), ways, at)
         if inside:
             nav.point.append(prev)  # (no point, no edge: the Point array repeats prev)
             return inside, at
@@ -903,8 +903,8 @@ def beyond_bend(nav, prev: int, k, on: float, at) -> float | None:  # noqa: ANN0
     time. None: it did not."""
     if k is None or len(nav.ways[k]) != 2:
         return None
-    lengths = nav.edges.get((min(prev, k), max(prev, k)))
-    back = nav.leaving.get((k, prev))
+    lengths = nav.edges.get(min(prev, k) * nav.stride + max(prev, k))
+    back = nav.heading(k, prev)
     if not lengths or back is None:
         return None
     edge_m = sum(lengths) / len(lengths)
@@ -930,7 +930,7 @@ def plan_bend(nav, plan: list, i: int, ways: frozenset, at) -> tuple:  # noqa: A
     if inside:
         return inside, i
     at = carried(nav, at)
-    on = nav.leaving.get((plan[i], plan[i + 1])) if i + 1 < len(plan) else None
+    on = nav.heading(plan[i], plan[i + 1]) if i + 1 < len(plan) else None
     if on is not None and beyond_bend(nav, plan[i - 1], plan[i], on, at) is not None:
         nav._plan_i = i
         return "", i + 1
@@ -943,8 +943,8 @@ def passed_bend(nav, at):  # noqa: ANN001, ANN201 - MappingNavigator, Arrival
     no junction event stands for it) and the arrival is measured from it, along its
     other way, on the heading the robot ended with (None: no bend was passed)."""
     prev = nav.point[-1]
-    k = nav.neighbour.get((prev, nav.direction))
-    back = nav.leaving.get((k, prev)) if k is not None else None
+    k = nav.neighbour[prev].get(nav.direction)
+    back = nav.heading(k, prev) if k is not None else None
     if back is None:
         return None
     on, apart = back, -1.0
