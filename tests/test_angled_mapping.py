@@ -381,3 +381,28 @@ def test_a_known_point_met_again_with_its_ways_misread_is_that_point_on_an_angle
     assert plain.point[-1] == 5  # a new point
     read_right = _round_the_square(False, frozenset({LEFT, STRAIGHT}))
     assert read_right.point[-1] == 1
+
+
+def test_an_angled_run_is_the_same_whatever_the_process_s_string_hash(tmp_path) -> None:
+    """Generated angled maze 7, bang-bang, seed 0, in two processes whose string hashes
+    differ (PYTHONHASHSEED): the same report (wall clock aside). A set of way tokens
+    iterates in its process's hash order; a choice that hung on it (a tie between "left"
+    and "right", both a right angle off straight on) went one way or the other."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    path = tmp_path / "g07.toml"
+    write_maze_toml(path, generate_mapping(5, 5, 0.25, 7, curves=0.0, angles=0.5))
+    reports = []
+    for hash_seed in ("1", "2"):
+        out = tmp_path / f"out{hash_seed}"
+        env = {**os.environ, "PYTHONHASHSEED": hash_seed}
+        cmd = [sys.executable, "-m", "linefollow_sim", "run", str(path), "--seed", "0"]
+        cmd += ["--set", "controller.follower=bangbang", "--no-png", "--quiet", "--out", str(out)]
+        subprocess.run(cmd, env=env, check=False, capture_output=True)
+        report = json.loads((out / "report.json").read_text())
+        report.pop("wall_time_s")
+        reports.append(report)
+    assert reports[0] == reports[1]

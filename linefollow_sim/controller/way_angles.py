@@ -316,9 +316,9 @@ def nearest_way(way: str, ways: frozenset, tolerance_rad: float = WAY_TOLERANCE_
     target = way_angle(way)
     best = None
     best_d = tolerance_rad
-    for w in ways:
+    for w in sorted(ways):  # (sorted: a set of strings iterates in its process's hash order)
         d = abs(math.atan2(math.sin(way_angle(w) - target), math.cos(way_angle(w) - target)))
-        if d <= best_d:
+        if d < best_d or d == best_d and best is None:
             best, best_d = w, d
     return best
 
@@ -852,8 +852,9 @@ def inside_edge(nav, prev: int, known, ways: frozenset, at) -> str:  # noqa: ANN
     """The way on ("" if this is not so) when the junction just met lies inside the
     driven edge from ``prev`` to ``known`` (None: the edge is new): the segment driven
     from ``prev`` (with any stretch carried) is well short of the edge's measured length.
-    The robot goes on along the way read nearest straight on; the stretch is carried
-    into the next segment (:func:`carried`), so the edge keeps its whole length."""
+    The robot goes on along the way read nearest straight on, within a bend's turn
+    (:data:`BEND_TURN_RAD`; none: not so); the stretch is carried into the next segment
+    (:func:`carried`), so the edge keeps its whole length."""
     if known is None:
         return ""
     lengths = nav.edges.get(min(prev, known) * nav.stride + max(prev, known))
@@ -864,8 +865,11 @@ def inside_edge(nav, prev: int, known, ways: frozenset, at) -> str:  # noqa: ANN
     driven_m = at.segment_m + (c.segment_m if c is not None else 0.0)
     if driven_m >= edge_m - max(INSIDE_EDGE_M, INSIDE_EDGE_SHARE * edge_m):
         return ""
+    on = nearest_way(STRAIGHT, ways, BEND_TURN_RAD)
+    if on is None:
+        return ""  # no way on within a bend's turn: not a bend read again
     nav._carry = carried(nav, at)
-    return nearest_way(STRAIGHT, ways, math.pi) or "+0"
+    return on
 
 
 def named_again(nav, ways: frozenset, at) -> tuple:  # noqa: ANN001 - MappingNavigator
