@@ -61,14 +61,14 @@ def test_a_way_misread_as_a_right_angle_is_placed_by_the_encoders_angle() -> Non
     """The map's direction for the edge is the one driven (70 degrees, not the reading's
     90) and the far point lies along it; the paper's rule (angled off) puts it due west."""
     nav = _corner_then_70_degrees(angled=True)
-    d = nav.heading(1, 2)
+    d = nav.leaving[1][2]
     assert abs(math.degrees(turn_between(d, direction_value(math.radians(160.0))))) < 1.0
     x, y = nav.coordinate[2]
     assert math.hypot(x - 0.4 * math.cos(math.radians(160.0)), y - 0.5 - 0.4 * math.sin(
         math.radians(160.0)
     )) < 0.005  # fmt: skip
     plain = _corner_then_70_degrees(angled=False)
-    assert plain.heading(1, 2) == 3  # west: the reading's right angle
+    assert plain.leaving[1][2] == 3  # west: the reading's right angle
     assert abs(plain.coordinate[2][1] - 0.5) < 1e-9
 
 
@@ -77,7 +77,7 @@ def test_a_straight_the_encoders_agree_with_keeps_the_reading_s_direction() -> N
     nav = _nav(True)
     nav.choose(frozenset({LEFT}), _straight(0.0, 0.5, math.pi / 2))
     nav.choose(frozenset(), _straight(0.5, 0.4, math.pi + math.radians(3.0), 0.0, 0.5))
-    assert nav.heading(1, 2) == 3
+    assert nav.leaving[1][2] == 3
 
 
 def test_ways_pair_in_their_order_round_a_point_even_misread_by_45_degrees() -> None:
@@ -204,7 +204,7 @@ def test_a_way_read_near_an_axis_and_driven_along_it_is_the_axis() -> None:
     degrees of west, set the way and the map's heading on the axis (else every later
     way carries the 7 degrees); the edge's far end lies due west."""
     nav = _read_7_degrees_short_of_west(math.pi)
-    assert nav.heading(1, 2) == 3 and 3 in nav.ways[1]
+    assert nav.leaving[1][2] == 3 and 3 in nav.ways[1]
     assert not any(abs(w - (2 + 83 / 90)) < 1e-9 for w in nav.ways[1])
     assert nav.direction == 3
     assert abs(nav.coordinate[2][1] - 0.5) < 1e-9
@@ -218,7 +218,7 @@ def test_a_way_read_at_an_angle_takes_the_encoders_direction() -> None:
     heading = math.pi - math.radians(9.0)
     nav = _read_7_degrees_short_of_west(heading)
     driven = direction_value(heading)  # (the map frame is the odometry frame here)
-    assert abs(turn_between(nav.heading(1, 2), driven)) < 1e-6
+    assert abs(turn_between(nav.leaving[1][2], driven)) < 1e-6
     assert abs(turn_between(nav.direction, driven)) < 1e-6
     assert not any(abs(w - (2 + 83 / 90)) < 1e-9 for w in nav.ways[1])
     x, y = nav.coordinate[2]

@@ -138,7 +138,7 @@ def _turn_mission(rotation_rad: float) -> SimpleNamespace:
             turn_slow_duty=0.15,
         ),
         min_turn_rad=0.5,
-        seen_ways=frozenset(),  # the ways read at the point turned at
+        navigator=None,
         reopen=None,
         odo=SimpleNamespace(distance_m=0.0, rotation_rad=rotation_rad),
         point_side_m=0.0,

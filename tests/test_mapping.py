@@ -62,7 +62,7 @@ def test_coordinates_come_from_segment_lengths_and_directions():
     for name, pid in zip(names, nav.point):
         x, y = nav.coordinate[pid]
         assert (x, y) == pytest.approx(maze.points[name], abs=1e-9)
-    assert DIRECTION_VECTORS[nav.heading(0, 1)] == (0, 1)  # S to A: north
+    assert DIRECTION_VECTORS[nav.leaving[0][1]] == (0, 1)  # S to A: north
 
 
 def test_the_plan_is_the_shortest_path_on_the_map():

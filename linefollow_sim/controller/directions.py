@@ -55,26 +55,11 @@ def unit(direction: float) -> tuple:
 
 
 def opposite(direction: float) -> float:
-    return cyclic(direction + 2)
+    if type(direction) is int:
+        return (direction + 1) % 4 + 1
+    from linefollow_sim.controller.way_angles import opposite_value
 
-
-# A Direction between the axes (a way at another angle) lies on a grid of this many steps
-# a quarter turn (0.00025 degrees; within a single float's 24 bits up to 5): a value
-# reached by other sums, opposite(opposite(d)) say, is then d to the bit, as the dicts
-# keyed by (point, direction) need (unsnapped, (d + 1) % 4 + 1 twice lost d's last bit,
-# and a point held one way twice: generated angled maze 18, paper follower). Coarser
-# grids measured worse (3600 steps: 97 of the 180 runs, 36000: 101, this: 103, none: 104).
-DIRECTION_STEPS = 360000.0
-
-
-def cyclic(direction: float) -> float:
-    """``direction`` reduced to 1 <= d < 5 (mod 4); one between the axes on the grid of
-    :data:`DIRECTION_STEPS`."""
-    v = (direction - 1) % 4 + 1
-    if v == int(v):
-        return v
-    v = math.floor(v * DIRECTION_STEPS + 0.5) / DIRECTION_STEPS
-    return v - 4.0 if v >= 5.0 else v
+    return opposite_value(direction)
 
 
 def heading_axis(heading_rad: float) -> int:

@@ -25,14 +25,7 @@ import gc
 import math
 import sys
 
-from linefollow_sim.controller.directions import (
-    absolute,
-    cyclic,
-    length,
-    opposite,
-    relative_turn,
-    unit,
-)
+from linefollow_sim.controller.directions import absolute, length, opposite, relative_turn, unit
 from linefollow_sim.controller.navigation import Arrival, Navigator
 from linefollow_sim.controller.params import Param, Params
 from linefollow_sim.controller.planning import (
@@ -211,11 +204,6 @@ class MappingNavigator(Navigator):
         self.angled = False  # (its state in way_angles' functions: _tokens, _arrived, _carry)
 
     # -- arrays ------------------------------------------------------------------------
-    def heading(self, a: int, b: int) -> object:
-        """The direction from point ``a`` to its neighbour ``b`` as stored (an int along the
-        axes, a float at other angles), None when they are not neighbours."""
-        return self.leaving[a].get(b)
-
     @property
     def total_points(self) -> int:
         return len(self.coordinate)
@@ -436,7 +424,7 @@ class MappingNavigator(Navigator):
         else:
             quarters, (vx, vy) = curve
             coord = (px + vx, py + vy)
-            self.direction = cyclic(leave + quarters)  # arriving along the curve's end
+            self.direction = (leave - 1 + quarters) % 4 + 1  # arriving along the curve's end
             self._quarters += quarters
         if self.angled:
             from linefollow_sim.controller.way_angles import on_axis

@@ -29,7 +29,6 @@ it leaves the right-angle firmware's bytecode as it was (docs/mapping.md).
 
 import math
 
-from linefollow_sim.controller.directions import cyclic
 from linefollow_sim.controller.line_sensor import dark_runs
 from linefollow_sim.controller.vocab import BACK, STOP_HERE, STRAIGHT
 
@@ -225,6 +224,25 @@ def _line(points: list[tuple[float, float]]) -> tuple[float, float] | None:
 QUARTER = math.pi / 2
 
 
+# A Direction between the axes (a way at another angle) lies on a grid of this many steps
+# a quarter turn (0.00025 degrees; within a single float's 24 bits up to 5): a value
+# reached by other sums, opposite(opposite(d)) say, is then d to the bit, as the dicts
+# keyed by direction need (unsnapped, (d + 1) % 4 + 1 twice lost d's last bit, and a
+# point held one way twice: generated angled maze 18, paper follower). Coarser grids
+# measured worse (3600 steps: 97 of 180 runs, 36000: 101, this: 103, none: 104).
+DIRECTION_STEPS = 360000.0
+
+
+def cyclic(direction: float) -> float:
+    """``direction`` reduced to 1 <= d < 5 (mod 4); one between the axes on the grid of
+    :data:`DIRECTION_STEPS`."""
+    v = (direction - 1) % 4 + 1
+    if v == int(v):
+        return v
+    v = math.floor(v * DIRECTION_STEPS + 0.5) / DIRECTION_STEPS
+    return v - 4.0 if v >= 5.0 else v
+
+
 def direction_value(angle_rad: float) -> float:
     """The Direction (1 <= d < 5, cyclic mod 4) of a heading (rad, 0 east, counter-
     clockwise); the axes give exactly 1, 2, 3, 4."""
@@ -385,6 +403,22 @@ def past_angled_ways(way: str, ways: frozenset, min_rad: float) -> float:
             if 0.0 < a < target:
                 out = max(out, a + PASS_MARGIN_RAD)
     return min(out, target - PASS_CAP_RAD) if out > min_rad else min_rad
+
+
+def begin_turn(turn, m, way: str) -> None:  # noqa: ANN001 - TurnPhase, Mission
+    """``turning.TurnPhase.begin``'s part for ways at other angles: to an angle token, the
+    line under the centre (:func:`centre_run`), the encoders' turn within a tolerance of
+    the way's angle (:func:`turn_window`); a right-angle turn on an angled maze takes a
+    line only past the angled ways in its sweep (:func:`past_angled_ways`)."""
+    if way[:1] not in ("+", "-"):
+        # (the ways read at the point, as the built-in navigators keep them)
+        seen = getattr(m.navigator, "_now", None) or frozenset()
+        turn.min_rad = past_angled_ways(way, seen, turn.min_rad)
+        return
+    turn.middle = centre_run
+    ahead = m.reopen[1] - m.odo.distance_m if m.reopen is not None else 0.0
+    offset = m.g.sensor_offset_m
+    turn.direction, turn.min_rad, turn.max_rad = turn_window(way, ahead, m.point_side_m, offset)
 
 
 def centre_run(mask: int, count: int, from_left: bool) -> float | None:
@@ -642,7 +676,7 @@ def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) ->
     if nav.ways[n] is outs:  # a new point: its ways are this reading
         return read
     pairing = match_ways(nav.ways[n], outs)
-    arrived = nav.heading(n, prev) if known is not None else None
+    arrived = nav.leaving[n].get(prev) if known is not None else None
     if arrived is None and pairing is not None:
         arrived = pairing[back]
         if not same_direction(arrived, back, HEADING_CHECK_RAD) and arrived not in nav.driven[n]:
@@ -721,7 +755,7 @@ def no_way_on(nav) -> None:  # noqa: ANN001 - MappingNavigator
     if len(nav.point) < 2:
         return
     n, prev = nav.point[-1], nav.point[-2]
-    back = nav.heading(n, prev)
+    back = nav.leaving[n].get(prev)
     if n == prev or back is None:
         return
     on = opposite_value(back)
@@ -813,7 +847,7 @@ def on_axis(direction: float) -> float:
     r = math.floor(direction + 0.5)
     if abs(direction - r) * QUARTER <= AXIS_RAD:
         return int(r - 1) % 4 + 1
-    return direction
+    return cyclic(direction)  # (a curve's end: its quarter turns added, on the grid)
 
 
 def agreement(stored: set, seen: set, back: float) -> tuple:
@@ -908,7 +942,7 @@ def beyond_bend(nav, prev: int, k, on: float, at) -> float | None:  # noqa: ANN0
     if k is None or len(nav.ways[k]) != 2:
         return None
     lengths = nav.edges.get(min(prev, k) * nav.stride + max(prev, k))
-    back = nav.heading(k, prev)
+    back = nav.leaving[k].get(prev)
     if not lengths or back is None:
         return None
     edge_m = sum(lengths) / len(lengths)
@@ -934,7 +968,7 @@ def plan_bend(nav, plan: list, i: int, ways: frozenset, at) -> tuple:  # noqa: A
     if inside:
         return inside, i
     at = carried(nav, at)
-    on = nav.heading(plan[i], plan[i + 1]) if i + 1 < len(plan) else None
+    on = nav.leaving[plan[i]].get(plan[i + 1]) if i + 1 < len(plan) else None
     if on is not None and beyond_bend(nav, plan[i - 1], plan[i], on, at) is not None:
         nav._plan_i = i
         return "", i + 1
@@ -948,7 +982,7 @@ def passed_bend(nav, at):  # noqa: ANN001, ANN201 - MappingNavigator, Arrival
     other way, on the heading the robot ended with (None: no bend was passed)."""
     prev = nav.point[-1]
     k = nav.neighbour[prev].get(nav.direction)
-    back = nav.heading(k, prev) if k is not None else None
+    back = nav.leaving[k].get(prev) if k is not None else None
     if back is None:
         return None
     on, apart = back, -1.0

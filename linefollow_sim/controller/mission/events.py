@@ -102,7 +102,6 @@ def decide(
     arrival = Arrival(x, y, odo.heading_rad, odo.distance_m, seg_m, goal, m.time_model, *geo)
     nav = m.navigator
     choice = nav.choose(ways, arrival)
-    m.seen_ways = ways
     # A way at an angle the robot read differently now (a degree or two off, or as a
     # right angle): the turn to that angle looks for the line within its tolerance.
     impossible = (

@@ -156,7 +156,6 @@ class Mission:
         self.seg_t0 = 0.0
         self.turn_t0 = 0.0
         self.turn_kind = ""
-        self.seen_ways: frozenset = frozenset()  # the ways read at the last point decided at
         self.reopen: tuple | None = None  # (event, s of point, was back): next segment's start
         self.point_side_m = 0.0  # the axle's offset from the line at that point, left +
         self.point_mps = 0.0  # the speed where the robot met the point it is deciding at

@@ -140,22 +140,13 @@ class TurnPhase(Phase):
         self.min_rad = m.p.min_back_rad if back else m.min_turn_rad
         self.max_rad = m.p.max_back_rad if back else m.p.max_turn_rad
         self.middle = edge_run_middle
-        if m.p.angled_ways and way[:1] not in ("+", "-"):
-            # A way at an angle inside the sweep is not the line turned to: past it first.
-            from linefollow_sim.controller.way_angles import past_angled_ways
+        if m.p.angled_ways or way[:1] in ("+", "-"):
+            # Ways at other angles (way_angles.begin_turn): a turn to an angle looks for
+            # its line within a window of the encoders' turn; a right-angle turn passes
+            # the angled ways in its sweep first.
+            from linefollow_sim.controller.way_angles import begin_turn
 
-            self.min_rad = past_angled_ways(way, m.seen_ways, self.min_rad)
-        if way[:1] in ("+", "-"):
-            # To a target angle: the line under the centre, the encoders' turn within a
-            # tolerance of the way's angle (way_angles.turn_window).
-            from linefollow_sim.controller.way_angles import centre_run, turn_window
-
-            self.middle = centre_run
-
-            ahead = m.reopen[1] - m.odo.distance_m if m.reopen is not None else 0.0
-            side = m.point_side_m
-            offset = m.g.sensor_offset_m
-            self.direction, self.min_rad, self.max_rad = turn_window(way, ahead, side, offset)
+            begin_turn(self, m, way)
         self.aim_rad = None
         self.was_blind = self.blind
 
