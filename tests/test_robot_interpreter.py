@@ -87,3 +87,28 @@ def test_the_controller_frozen_into_the_interpreter_leaves_its_bytecode_off_the_
     s = _replay(_build(frozen=True), None, path)
     _same_course(s, ticks)
     assert 0 < s["code_heap_bytes"] < CODE_HEAP_BUDGET / 2
+
+
+def test_a_58_junction_map_runs_frozen_on_the_robots_heap(tmp_path):
+    """The generated 11x11 maze (97 points, 58 junctions), PID, seed 1, frozen, on the
+    RP2040's 194,560 B heap: the same course to its end. Before the map's storage was
+    packed (int keys, per-point dicts, a collection on arriving at a point) its heap
+    fragmented and it needed 323,576 B (docs/hardware.md)."""
+    from linefollow_sim.controller.mission import MissionParams
+    from linefollow_sim.spec import FirmwareSpec, RunSpec
+    from linefollow_sim.track.generate import generate_mapping, write_maze_toml
+
+    maze_path = tmp_path / "g11.toml"
+    write_maze_toml(maze_path, generate_mapping(11, 11, 0.3, 1))
+    maze = load_maze(maze_path)
+    assert sum(len(maze.neighbours(p)) >= 3 for p in maze.points) == 58
+    path = tmp_path / "frames.jsonl"
+    params = MissionParams(algorithm="mapping", follower="pid")
+    assert (
+        tools.record(RunSpec(maze, seed=1, firmware=FirmwareSpec(params=params)), path).status
+        == "ok"
+    )
+    ticks = len(path.read_text().splitlines()) - 1
+    s = _replay(_build(frozen=True), None, path)
+    assert s["ticks"] == ticks and s["done_tick"] == ticks - 1
+    assert s["stages"] == ["explore", "fast"] and s["status"] == "finished"
