@@ -116,7 +116,7 @@ def test_a_curve_arrival_turns_the_mapping_and_places_the_point_by_its_chord():
     assert nav.direction == 1  # arrived heading east: a quarter turn right
     x, y = nav.coordinate[n]
     assert x == pytest.approx(1.12, abs=1e-9) and y == pytest.approx(0.8 + 0.24, abs=1e-9)
-    assert nav.heading(1, n) == 2 and nav.heading(n, 1) == 3  # left north, back west
+    assert nav.leaving[1][n] == 2 and nav.leaving[n][1] == 3  # left north, back west
     assert nav.graph()[1][-1][1] == pytest.approx(1.26)  # its cost is the driven length
 
 
