@@ -99,3 +99,24 @@ def load_script(path: Path, name: str) -> ModuleType:
     sys.modules[name] = module
     spec.loader.exec_module(module)
     return module
+
+
+def driven_map(names: list, order: list, xy: dict, plan: list) -> tuple:
+    """A robot's map (``mapping`` as the report holds it, ids by position in ``names``,
+    coordinates from ``xy`` in cm) driven through the points ``order``, and the grading
+    events that name them: for grade_map."""
+    ids = [names.index(n) for n in order]
+    adjacency: dict = {}
+    for a, b in zip(ids, ids[1:]):
+        adjacency.setdefault(str(a), []).append(b)
+        adjacency.setdefault(str(b), []).append(a)
+    mapping = {
+        "point": ids,
+        "coordinate": [[xy[n][0] / 100, xy[n][1] / 100] for n in names],
+        "type": [0] * len(names),
+        "explored": [0] * len(names),
+        "adjacency": adjacency,
+        "goal": names.index("G"),
+        "plan": {"path": [names.index(n) for n in plan]},
+    }
+    return mapping, {"events": [{"stage": "explore", "point": n} for n in order[1:]]}

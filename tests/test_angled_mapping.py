@@ -29,6 +29,7 @@ from linefollow_sim.options import RunOptions, build_spec
 from linefollow_sim.sim.loop import simulate
 from linefollow_sim.track import load_maze
 from linefollow_sim.track.generate import generate_mapping, write_maze_toml
+from tests.conftest import driven_map
 
 
 def _straight(s0: float, length: float, heading_rad: float, x0: float = 0.0, y0: float = 0.0):
@@ -280,23 +281,6 @@ BEND_MAZE = (
 )
 
 
-def _bend_mapping(names: list[str], order: list[str], xy: dict, plan: list[str]) -> tuple:
-    """A map of ``names`` (ids by position) driven in ``order``, with its grading events."""
-    ids = [names.index(n) for n in order]
-    adjacency: dict[str, list[int]] = {}
-    for a, b in zip(ids, ids[1:]):
-        adjacency.setdefault(str(a), []).append(b)
-        adjacency.setdefault(str(b), []).append(a)
-    mapping = {
-        "point": ids,
-        "coordinate": [[xy[n][0] / 100, xy[n][1] / 100] for n in names],
-        "adjacency": adjacency,
-        "goal": names.index("G"),
-        "plan": {"path": [names.index(n) for n in plan]},
-    }
-    return mapping, {"events": [{"stage": "explore", "point": n} for n in order[1:]]}
-
-
 def test_a_bend_the_follower_rounded_is_part_of_its_edge(tmp_path) -> None:
     """B bends the line 45 degrees on to G: a map that never stopped at B (A to G in one
     edge) is the maze's, the bend named in ``bends_rounded``; a map that read B is too."""
@@ -308,14 +292,14 @@ def test_a_bend_the_follower_rounded_is_part_of_its_edge(tmp_path) -> None:
 
     assert bends(maze) == ["B"]  # (A is a T: not a bend; S and G are ends)
     xy = {"S": (0, 0), "A": (0, 40), "B": (bx, by), "G": (30, 110), "C": (-30, 40)}
-    rounded = _bend_mapping(
+    rounded = driven_map(
         ["S", "A", "C", "G"], ["S", "A", "C", "A", "G"], xy, ["S", "A", "G"]
     )  # fmt: skip
     got = grade_map(maze, *rounded)
     assert got["map_correct"] and got["path_optimal"], got["problems"]
     assert got["bends_rounded"] == ["B"]
     assert got["plan_true_length_cm"] == pytest.approx(40 + 40 + 30 * 2**0.5, abs=1e-3)
-    held = _bend_mapping(
+    held = driven_map(
         ["S", "A", "C", "B", "G"], ["S", "A", "C", "A", "B", "G"], xy, ["S", "A", "B", "G"]
     )  # fmt: skip
     got = grade_map(maze, *held)
@@ -329,7 +313,7 @@ def test_a_right_angle_corner_left_off_the_map_is_still_missing(tmp_path) -> Non
     path.write_text(BEND_MAZE.format(bx=0, by=80, gx=40, gy=80))
     maze = load_maze(path)
     xy = {"S": (0, 0), "A": (0, 40), "G": (40, 80), "C": (-30, 40)}
-    mapping, grading = _bend_mapping(
+    mapping, grading = driven_map(
         ["S", "A", "C", "G"], ["S", "A", "C", "A", "G"], xy, ["S", "A", "G"]
     )  # fmt: skip
     got = grade_map(maze, mapping, grading)

@@ -21,6 +21,7 @@ from linefollow_sim.track.formats.maze import (
 from linefollow_sim.track.generate import generate, generate_mapping
 from linefollow_sim.track.raster import rasterise
 from tests.conftest import MAZES as MAZES_DIR
+from tests.conftest import driven_map
 
 # S north to a Y junction A (ways out at 45 and 135 degrees), B a 45-degree corner, D a
 # T with a 45-degree branch to the goal G.
@@ -225,22 +226,7 @@ def _y_mapping(g_xy: tuple[float, float]) -> tuple[dict, dict]:
         "G": g_xy,
     }
     order = ["S", "A", "C", "A", "B", "D", "E", "D", "G"]
-    ids = [names.index(n) for n in order]
-    adjacency: dict[str, list[int]] = {}
-    for a, b in zip(ids, ids[1:]):
-        adjacency.setdefault(str(a), []).append(b)
-        adjacency.setdefault(str(b), []).append(a)
-    mapping = {
-        "point": ids,
-        "coordinate": [[xy[n][0] / 100, xy[n][1] / 100] for n in names],
-        "type": [0] * 7,
-        "explored": [0] * 7,
-        "adjacency": adjacency,
-        "goal": 6,
-        "plan": {"path": [0, 1, 3, 4, 6]},
-    }
-    grading = {"events": [{"stage": "explore", "point": n} for n in order[1:]]}
-    return mapping, grading
+    return driven_map(names, order, xy, ["S", "A", "B", "D", "G"])
 
 
 def test_grading_a_map_with_angled_edges(write_maze):
