@@ -390,3 +390,24 @@ def test_an_angled_run_is_the_same_whatever_the_process_s_string_hash(tmp_path) 
         report.pop("wall_time_s")
         reports.append(report)
     assert reports[0] == reports[1]
+
+
+def test_a_point_passed_unseen_must_be_a_bend(tmp_path) -> None:
+    """The firmware's ``passed`` names Point-array entries no event stands for (a bend it
+    read once, rounded the next time); one that is no bend (here the T junction A) is a
+    problem, not a skipped event."""
+    path = tmp_path / "bend.toml"
+    path.write_text(BEND_MAZE.format(bx=0, by=80, gx=30, gy=110))
+    maze = load_maze(path)
+    xy = {"S": (0, 0), "A": (0, 40), "B": (0, 80), "G": (30, 110), "C": (-30, 40)}
+    names = ["S", "A", "B", "G", "C"]
+    order = ["S", "A", "B", "G", "B", "A", "C"]
+    for index, name in ((4, "B"), (5, "A")):
+        mapping, grading = driven_map(names, order, xy, ["S", "A", "B", "G"])
+        mapping["passed"] = [index]  # that entry's event dropped: none stood for it
+        del grading["events"][index - 1]
+        got = grade_map(maze, mapping, grading)
+        if name == "B":
+            assert got["map_correct"], got["problems"]
+        else:
+            assert "passed unseen but not bends: A" in got["problems"]

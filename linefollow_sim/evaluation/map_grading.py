@@ -103,7 +103,7 @@ def _match_points(
     events = [e for e in grading["events"] if e["stage"] in ("explore", "return")]
     seen: dict[int, set[str | None]] = {0: {maze.start}}
     bent = set(bends(maze))
-    passed = set(passed_at or [])
+    passed = {i for i in passed_at or [] if isinstance(i, int)}
     e = 0
     for k, pid in enumerate(points[1:]):
         if k + 1 in passed:
@@ -127,6 +127,11 @@ def _match_points(
     named = [n for n in matches.values() if n is not None]
     if len(set(named)) != len(named):
         problems.append("two map points are one maze point")
+    # A point the firmware says it passed unseen must be a bend (a follower rounds no
+    # junction and no right-angle turn without a reading).
+    unbent = sorted({str(matches.get(points[i])) for i in passed if 0 < i < len(points)} - bent)
+    if unbent:
+        problems.append(f"passed unseen but not bends: {', '.join(unbent)}")
     return matches, problems
 
 
