@@ -882,6 +882,21 @@ INSIDE_EDGE_M = 0.08
 INSIDE_EDGE_SHARE = 0.25
 
 
+def _edge_m(nav, a: int, b) -> float | None:  # noqa: ANN001 - MappingNavigator
+    """The mean measured length (m) of the driven edge from ``a`` to ``b`` (None: no such
+    edge, or ``b`` None)."""
+    if b is None:
+        return None
+    lengths = nav.edges.get(min(a, b) * nav.stride + max(a, b))
+    return sum(lengths) / len(lengths) if lengths else None
+
+
+def _slack_m(edge_m: float) -> float:
+    """How far short of (or past) an edge's measured length a reading lies inside it (or
+    beyond its far end): :data:`INSIDE_EDGE_M`, or a share of a long edge."""
+    return max(INSIDE_EDGE_M, INSIDE_EDGE_SHARE * edge_m)
+
+
 def inside_edge(nav, prev: int, known, ways: frozenset, at) -> str:  # noqa: ANN001
     """The way on ("" if this is not so) when the junction just met lies inside the
     driven edge from ``prev`` to ``known`` (None: the edge is new): the segment driven
@@ -889,15 +904,12 @@ def inside_edge(nav, prev: int, known, ways: frozenset, at) -> str:  # noqa: ANN
     The robot goes on along the way read nearest straight on, within a bend's turn
     (:data:`BEND_TURN_RAD`; none: not so); the stretch is carried into the next segment
     (:func:`carried`), so the edge keeps its whole length."""
-    if known is None:
+    edge_m = _edge_m(nav, prev, known)
+    if edge_m is None:
         return ""
-    lengths = nav.edges.get(min(prev, known) * nav.stride + max(prev, known))
-    if not lengths:
-        return ""
-    edge_m = sum(lengths) / len(lengths)
     c = getattr(nav, "_carry", None)
     driven_m = at.segment_m + (c.segment_m if c is not None else 0.0)
-    if driven_m >= edge_m - max(INSIDE_EDGE_M, INSIDE_EDGE_SHARE * edge_m):
+    if driven_m >= edge_m - _slack_m(edge_m):
         return ""
     on = nearest_way(STRAIGHT, ways, BEND_TURN_RAD)
     if on is None:
@@ -941,12 +953,11 @@ def beyond_bend(nav, prev: int, k, on: float, at) -> float | None:  # noqa: ANN0
     time. None: it did not."""
     if k is None or len(nav.ways[k]) != 2:
         return None
-    lengths = nav.edges.get(min(prev, k) * nav.stride + max(prev, k))
+    edge_m = _edge_m(nav, prev, k)
     back = nav.leaving[k].get(prev)
-    if not lengths or back is None:
+    if edge_m is None or back is None:
         return None
-    edge_m = sum(lengths) / len(lengths)
-    if at.segment_m <= edge_m + max(INSIDE_EDGE_M, INSIDE_EDGE_SHARE * edge_m):
+    if at.segment_m <= edge_m + _slack_m(edge_m):
         return None
     bend = turn_between(opposite_value(back), on)
     if abs(bend) >= BEND_TURN_RAD:
