@@ -179,12 +179,14 @@ def test_a_generated_angled_maze_is_mapped_on_the_default_robot(tmp_path) -> Non
 
 
 def test_a_fast_run_turns_past_a_45_degree_way_to_the_right_angle_one(tmp_path) -> None:
-    """Generated angled maze 2, PID, seed 0: the fast run turns left at P3_0, whose
-    +48 way lies inside the quarter turn's sweep. Taking the first line there (the +48
-    one) led to a dead end and the run ended ``lost``; the turn passes that way first."""
+    """Generated angled maze 2, PID, seed 1: the fast run turns left at P3_0, whose
+    +50 way lies inside the quarter turn's sweep. Taking the first line there (the +50
+    one) leads to a dead end and the run ends ``lost`` (with the pass taken out); the
+    turn passes that way first. (Seed 0 showed it until the reading of close splits,
+    docs/mapping.md, changed that run's trajectory from its seventh point on.)"""
     path = tmp_path / "g02.toml"
     write_maze_toml(path, generate_mapping(5, 5, 0.25, 2, curves=0.0, angles=0.5))
-    report = build_report(simulate(build_spec(RunOptions(path, seed=0))))
+    report = build_report(simulate(build_spec(RunOptions(path, seed=1))))
     assert report["status"] == "ok", report["reason"]
     assert report["truth"]["map_correct"], report["truth"]["problems"]
     assert "P4_2" in report["truth"]["bends_rounded"]

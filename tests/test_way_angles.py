@@ -166,3 +166,39 @@ def test_the_way_reading_runs_under_micropython_to_the_same_bits(tmp_path):
     assert proc.returncode == 0, proc.stderr
     line = next(ln for ln in proc.stdout.splitlines() if ln.startswith("WAYS "))
     assert [float(v) for v in line[6:-1].split(",")] == want
+
+
+# A junction reading recorded from a run (generated angled maze 11, bang-bang follower,
+# seed 0): the sensors' mask at each change, (along m, mask: bit i dark, sensor 0 the
+# leftmost), the array 4 mm right of the line. One tape leaves to the left.
+BENT_CHAIN = (
+    (1.504794123467636, 48),
+    (1.5139825279690933, 56),
+    (1.5173492716032149, 24),
+    (1.5230306514857954, 28),
+    (1.5290627338302634, 14),
+    (1.5340427087890685, 15),
+    (1.5345336922357111, 7),
+    (1.5416880224582195, 3),
+    (1.5657462113437142, 1),
+    (1.5783013594792927, 0),
+)
+
+
+def test_a_chain_split_nearer_than_two_tapes_can_part_is_one_way():
+    """Its stretches start on one line and end on another 25 degrees apart (the tape of
+    the line arrived on under the inner sensors bends them): the split read two ways, 37
+    and 62 degrees. Two tapes leaving a point nearer than 2 asin(w / 2H) (33.1 degrees,
+    the maze format's least angle) cannot be told apart by the array: less the split's
+    4-degree error, a chain whose two edge lines lie nearer is one way, its centre line's
+    fit (between the two)."""
+    reading = WayReading(LATERAL, WIDTH)
+    for along, mask in BENT_CHAIN:
+        reading.add(along, mask)
+    centre, side = 1.5340427087890685, -0.0040366723044120145
+    assert math.degrees(reading.least_rad) == pytest.approx(33.1, abs=0.1)
+    got = [math.degrees(a) for a in reading.ways(centre, side)]
+    assert len(got) == 1 and 37.0 < got[0] < 62.0
+    reading.parted_rad = 0.0  # every split kept
+    split = [math.degrees(a) for a in reading.ways(centre, side)]
+    assert len(split) == 2 and 20.0 < split[1] - split[0] < 29.0  # (parted: 29.1)

@@ -42,6 +42,15 @@ class WayReading:
         self.lateral_m = lateral_m  # each sensor's place left of the board's centre line
         self.inner_m = 0.5 * line_width_m + 0.25 * line_width_m  # the line arrived on, and play
         self.chain_m = chain_m  # neighbouring middles of one way differ by at most this (m)
+        # The least angle two tapes can leave a point at and be seen as two: their centre
+        # lines a tape width apart at the array's half-span H from it, 2 asin(w / 2H)
+        # (the maze format's rule, track/formats/maze.py; 33.1 degrees for 1.9 cm tape
+        # and the 3pi+'s array).
+        half = max(abs(y) for y in lateral_m)
+        self.least_rad = 2.0 * math.asin(min(1.0, line_width_m / (2.0 * half)))
+        # A chain split in two ways nearer than that, less the split's reading error (4
+        # degrees), is one way whose edge lines the corner's tape bent (docs/mapping.md).
+        self.parted_rad = self.least_rad - SPLIT_ERROR_RAD
         # where each sensor's dark stretch began (m; None: not dark), and the middles of
         # its closed stretches
         self.started: list[float | None] = [None] * len(lateral_m)
@@ -77,6 +86,8 @@ class WayReading:
                 if fit is None:
                     continue
                 two = self._two_ways(chain, lone, side_m)
+                if two is not None and len(two) == 2 and _close_pair(two, left, self.parted_rad):
+                    two = None  # two ways nearer than two ways can be: one, its edges bent
                 if two is None:
                     fits.append((left, fit[0], fit[1], len(chain)))
                 else:
@@ -183,6 +194,18 @@ class WayReading:
         return chains
 
 
+def _close_pair(two: list, left: bool, least_rad: float) -> bool:
+    """Whether a chain's two edge-line ways (:meth:`WayReading._two_ways`) lie nearer
+    in angle than ``least_rad``."""
+    (_, b1), (_, b2) = two
+    if left:
+        g1, g2 = math.atan2(1.0, b1), math.atan2(1.0, b2)
+    else:
+        g1, g2 = math.atan2(-1.0, -b1), math.atan2(-1.0, -b2)
+    return abs(g1 - g2) < least_rad
+
+
+SPLIT_ERROR_RAD = math.radians(4.0)  # test_two_ways_35_to_55_degrees_apart_...'s bound
 EDGE_SPLIT_RAD = math.radians(10.0)  # one tape's edge lines: parallel to a few degrees
 SPLIT_APART_RAD = math.radians(25.0)  # ways on one side at least 33.1 degrees apart
 EDGE_FIT_M = 0.003  # an edge's place on a row: a tick's travel plus the footprint's blur
