@@ -199,9 +199,10 @@ def test_the_controller_compiled_by_mpy_cross_1_22_replays_bit_identical(tmp_pat
     assert s["identical_ticks"] == s["ticks"] == len(_rows(path)), s["first_off"]
     assert s["stages"] == ["explore", "fast"]
     # Loaded bytecode must leave the mapping its room in the RP2040's ~190 kB heap: the
-    # 60-junction maze peaks at 77.1 kB of live data without records (docs/hardware.md),
-    # so the code may take at most 190 - 77 = 113 kB (110 kB on this maze now).
-    assert s["code_heap_bytes"] < 113_000
+    # 60-junction maze peaks at 72.3 kB of live data without records (docs/hardware.md;
+    # 77.1 kB before the map's storage was packed), so the code may take at most
+    # 190 - 72.3 = 117.7 kB (113.3 kB on this maze now).
+    assert s["code_heap_bytes"] < 117_000
 
 
 def test_the_adapters_geometry_is_the_robot_files_nominal_figures():

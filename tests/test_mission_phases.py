@@ -128,6 +128,47 @@ def test_a_line_lost_off_the_side_is_turned_towards_not_taken_for_a_dead_end():
     assert m.following.search_rad is None
 
 
+def _gap_then(m: Mission, after: list[tuple[int, float | None]]) -> None:
+    """The line under the middle sensors, 3 mm of no tape, then the readings ``after``
+    (mask, offset), a millimetre apart."""
+    s = 0.40
+    readings = [(CENTRE, 0.0)] * 5 + [(0, None)] * 3 + after
+    for k, (mask, offset) in enumerate(readings):
+        m.edge_s = s
+        m.following.step(m, 1.0 + k * 0.002, s, mask, offset)
+        s += 0.001
+        if m.phase != "follow":
+            break
+
+
+def test_a_line_seen_past_a_tape_s_end_off_to_the_side_is_a_dead_end_not_a_way_on():
+    """Generated angled mazes 5 and 17: a dead end 4.4 or 6.1 cm from another line. Its
+    tape met the array's outer sensor a few millimetres after the line ended: within
+    the gap a tape may have (``gap_m``), so it was followed as the line going on, a
+    junction read there. Tape 3 cm from where the line was lost, none in the middle:
+    another line, and the tape's end a dead end."""
+    m, nav = _mission(BACK)
+    _gap_then(m, [(0b10000000, -0.0333)] * 3)
+    assert nav.asked == [(frozenset(), False)]
+    assert m.phase == "stop" and m.stopping.pending == BACK
+    assert m.junctions[-1].kind == "dead_end"
+
+
+@pytest.mark.parametrize(
+    "after",
+    [
+        [(CENTRE, 0.002)] * 5,  # the gap's far side where the line was
+        [(0, -0.0128)] * 2 + [(CENTRE, 0.0)] * 5,  # first placed far off by analog only
+        [(0b10000000, -0.0333)] + [(CENTRE, 0.0)] * 5,  # one outer reading, then the line
+    ],
+)
+def test_a_tape_gap_s_far_side_where_the_line_was_is_the_line_going_on(after):
+    m, nav = _mission()
+    _gap_then(m, after)
+    assert nav.asked == [] and m.phase == "follow"
+    assert m.following.gap_start is None  # the gap is over
+
+
 def _cross(m: Mission, masks: list[int], s0: float = 0.5) -> float:
     s = s0
     m.edge_s = s

@@ -22,7 +22,7 @@ from tests.conftest import MAZES, ROOT, load_script
 
 pytestmark = pytest.mark.slow  # (it builds the interpreter: about a minute)
 
-CODE_HEAP_BUDGET = 113_000  # as tests/test_micropython.py: what a 60-junction map leaves
+CODE_HEAP_BUDGET = 117_000  # as tests/test_micropython.py: what a 60-junction map leaves
 
 robot = load_script(ROOT / "scripts" / "robot_interpreter.py", "robot_interpreter")
 builder = load_script(ROOT / "scripts" / "build_micropython.py", "build_micropython")

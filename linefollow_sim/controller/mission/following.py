@@ -10,6 +10,9 @@
   makes sure, it drives on along the line's direction: the follower's last command can be
   a hard turn (its derivative term kicks as the tape's end leaves the array), and repeated
   it spins the robot in place, where no distance is driven and no gap ever completes.
+  Tape that the array meets amid that gap more than a line width from where it lost the
+  line, none of it within a line width of the middle, is another line beyond the dead
+  end, not the line going on across a tape gap: the dead end is decided then.
 """
 
 import math
@@ -29,6 +32,11 @@ if TYPE_CHECKING:
 WEAK_HEADING_RAD = math.radians(5.0)
 HISTORY = 64  # the mask's last changes kept while following
 ANGLED_AFTER_M = 0.05  # no angled junction read this soon after a turn (the line left)
+# A line that reappears after a gap more than a line width from where the array lost it,
+# the middle of the array light, for BEYOND_TICKS readings in a row, is another line
+# beyond a dead end, not the line going on (a gap's far side lies where the line was: 3
+# cm across in the few millimetres of a gap is a line at 85 degrees to the one followed).
+BEYOND_TICKS = 2
 
 
 class FollowPhase(Phase):
@@ -50,10 +58,12 @@ class FollowPhase(Phase):
         self.last_mask = 0
         self.split_s: float | None = None  # where the mask last became two dark runs or more
         self.angled: object = None  # the angled crossing phase, made when first needed
+        self.beyond_ticks = 0  # readings in a row of tape off the middle only, amid a gap
 
     def reset(self) -> None:
         self.gap_start = None
         self.seen_ticks = 0
+        self.beyond_ticks = 0
         self.gap_before = None
         self.weak_s = None
         self.last_offset = 0.0
@@ -62,6 +72,22 @@ class FollowPhase(Phase):
         self.split_s = None
 
     def step(self, m: "Mission", t: float, s: float, mask: int, offset: float | None) -> tuple:
+        gap = self.gap_start
+        if (
+            gap is not None
+            and offset is not None
+            and not mask & m.middle_group
+            and abs(offset - self.last_offset) > m.p.line_width_m
+        ):
+            # Amid a gap, tape off the middle, a line width or more from where the line
+            # was lost (only the analog readings place it with no sensor dark: the gap
+            # goes on until one is, twice: then it is another line, beyond a dead end).
+            if mask:
+                self.beyond_ticks += 1
+                if self.beyond_ticks >= BEYOND_TICKS:
+                    return self._dead_end_at(m, t, s, gap)
+            return m.hold_axis()
+        self.beyond_ticks = 0
         if s < m.ignore_until:
             if self.history:
                 self.history = []
@@ -155,12 +181,7 @@ class FollowPhase(Phase):
             if s - self.gap_start > m.p.gap_m:
                 # The tape ended: a dead end. Its point lies half a tape width before the
                 # end of the tape.
-                ahead, side = self.dead_end(m, s, self.gap_start)
-                self.gap_start = None
-                decide(m, t, frozenset(), ahead, side)
-                if m.status == RUNNING:
-                    m.begin_turn(BACK)
-                return STOP
+                return self._dead_end_at(m, t, s, self.gap_start)
             return m.hold_axis()
         self.gap_before = self.gap_start
         self.gap_start = None
@@ -170,6 +191,17 @@ class FollowPhase(Phase):
         # The follower's (left, right) pair as it is: a Command built every follow tick
         # cost 2.5k instructions (a namedtuple's constructor is a Python function).
         return m.follower.command(offset, t, m.odo)
+
+    def _dead_end_at(self, m: "Mission", t: float, s: float, gap_s: float) -> tuple:
+        """The tape ended where the gap began (``gap_s``, m of travel): a dead end, and
+        the robot turns round."""
+        ahead, side = self.dead_end(m, s, gap_s)
+        self.gap_start = None
+        self.beyond_ticks = 0
+        decide(m, t, frozenset(), ahead, side)
+        if m.status == RUNNING:
+            m.begin_turn(BACK)
+        return STOP
 
     def dead_end(self, m: "Mission", s: float, lost_s: float) -> tuple:
         """(ahead_m, axle_side_m): the dead end's point from the axle now, along the

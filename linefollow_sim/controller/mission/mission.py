@@ -119,9 +119,14 @@ class Mission:
         self.calibration = SensorCalibration(
             geometry.sensor_count, geometry.sensor_kind == "rc", geometry.adc_max
         )
-        self.line = LineSensor(self.calibration, geometry.lateral_offsets_m(), geometry.sensor_x_m)
+        lateral = geometry.lateral_offsets_m()
+        self.line = LineSensor(self.calibration, lateral, geometry.sensor_x_m)
         self.follower = follower_for(params)
         n = geometry.sensor_count
+        self.middle_group = 0  # the sensors within a line width of the middle
+        for i in range(n):
+            if abs(lateral[i]) <= params.line_width_m:
+                self.middle_group |= 1 << i
         self.mid_sensor = (n - 1) / 2
         self.left_group = (1 << (n // 2)) - 1  # sensors 0 .. n/2-1
         self.right_group = ((1 << n) - 1) ^ ((1 << (n - n // 2)) - 1)
