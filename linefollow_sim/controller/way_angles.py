@@ -95,7 +95,7 @@ class WayReading:
         out: list[float] = []
         num = den = 0.0
         for left, a, b, n in fits:
-            angle = math.atan2(1.0, b) if left else math.atan2(-1.0, -b)
+            angle = _fit_angle(b, left)
             if n == 0 and any(abs(angle - o) < SPLIT_APART_RAD for o in out):
                 continue  # an edge line of a way another chain read
             out.append(angle)
@@ -194,15 +194,17 @@ class WayReading:
         return chains
 
 
+def _fit_angle(b: float, left: bool) -> float:
+    """The angle (rad, left positive) of a way whose middles fit along = a + b lateral,
+    on the left side or the right."""
+    return math.atan2(1.0, b) if left else math.atan2(-1.0, -b)
+
+
 def _close_pair(two: list, left: bool, least_rad: float) -> bool:
     """Whether a chain's two edge-line ways (:meth:`WayReading._two_ways`) lie nearer
     in angle than ``least_rad``."""
     (_, b1), (_, b2) = two
-    if left:
-        g1, g2 = math.atan2(1.0, b1), math.atan2(1.0, b2)
-    else:
-        g1, g2 = math.atan2(-1.0, -b1), math.atan2(-1.0, -b2)
-    return abs(g1 - g2) < least_rad
+    return abs(_fit_angle(b1, left) - _fit_angle(b2, left)) < least_rad
 
 
 SPLIT_ERROR_RAD = math.radians(4.0)  # test_two_ways_35_to_55_degrees_apart_...'s bound

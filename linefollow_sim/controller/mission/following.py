@@ -79,9 +79,8 @@ class FollowPhase(Phase):
             and not mask & m.middle_group
             and abs(offset - self.last_offset) > m.p.line_width_m
         ):
-            # Amid a gap, tape off the middle, a line width or more from where the line
-            # was lost (only the analog readings place it with no sensor dark: the gap
-            # goes on until one is, twice: then it is another line, beyond a dead end).
+            # (BEYOND_TICKS; with no sensor dark only the analog readings place the line:
+            # the gap goes on)
             if mask:
                 self.beyond_ticks += 1
                 if self.beyond_ticks >= BEYOND_TICKS:
