@@ -413,3 +413,23 @@ def test_a_point_passed_unseen_must_be_a_bend(tmp_path) -> None:
             assert got["map_correct"], got["problems"]
         else:
             assert "passed unseen but not bends: A" in got["problems"]
+
+
+def test_a_fast_run_takes_a_right_angle_way_read_within_15_degrees_of_the_planned_turn() -> None:
+    """Generated angled maze 18, bang-bang: the fast run's way on at P1_1 was measured 6
+    degrees left of straight on, and read now as straight on (beside two other ways). Sent
+    as "+6", the turn's search took the diagonal line to P0_0 and the run ended ``lost``.
+    On the fast run every way was driven and no two ways of a point lie within twice 15
+    degrees: the way read within 15 degrees is the one planned. Exploring, the measured
+    angle's token stands (the right-angle way only within 5 degrees)."""
+    from linefollow_sim.controller.way_angles import leave_token
+
+    nav = _nav(True)
+    way = direction_value(math.radians(96.0))  # 6 degrees left of north
+    nav.ways[0] = {way, 4}
+    nav.driven[0] = {way}
+    nav._now = frozenset({LEFT, STRAIGHT, RIGHT})
+    nav._plan = [0, 1]
+    assert leave_token(nav, 0, way) == STRAIGHT
+    nav.direction, nav._plan = 2, None
+    assert leave_token(nav, 0, way) == "+6"

@@ -672,12 +672,15 @@ def one_way_off(stored: set, seen: set, back: float) -> dict | None:
     return pairing
 
 
-def way_token(turn_rad: float, ways: frozenset) -> str:
+TOKEN_AXIS_RAD = math.radians(5.0)  # a measured turn this near a right angle read: that way
+
+
+def way_token(turn_rad: float, ways: frozenset, tolerance_rad: float = TOKEN_AXIS_RAD) -> str:
     """The way to ask the mission for, for a turn of ``turn_rad`` (left positive) the map
-    measured: the right-angle way the robot reads within 5 degrees of it, else the
-    turn's angle token (the turn looks for the line near that angle)."""
+    measured: the right-angle way the robot reads within ``tolerance_rad`` of it, else
+    the turn's angle token (the turn looks for the line near that angle)."""
     for name, angle in (("straight", 0.0), ("left", QUARTER), ("right", -QUARTER)):
-        if name in ways and abs(turn_rad - angle) <= math.radians(5.0):
+        if name in ways and abs(turn_rad - angle) <= tolerance_rad:
             return name
     return angle_way(turn_rad)
 
@@ -768,6 +771,12 @@ def leave_token(nav, n: int, direction: float) -> str:  # noqa: ANN001 - Mapping
         return "back"  # (no way seen: a dead end, whatever the map's angles say)
     token = getattr(nav, "_tokens", {}).get(direction)
     if token is None or direction in nav.driven[n]:
+        if nav._plan is not None:
+            # The fast run: every way of the plan was driven, and no two ways of a point
+            # lie nearer than twice WAY_TOLERANCE_RAD: a right-angle way read now within
+            # it is the way planned, taken as read (an angle token's turn looks for a line
+            # near its angle, and past a phantom may take another).
+            return way_token(turn, nav._now, WAY_TOLERANCE_RAD)
         return way_token(turn, nav._now)
     return token
 
