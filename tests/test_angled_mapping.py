@@ -433,3 +433,28 @@ def test_a_fast_run_takes_a_right_angle_way_read_within_15_degrees_of_the_planne
     assert leave_token(nav, 0, way) == STRAIGHT
     nav.direction, nav._plan = 2, None
     assert leave_token(nav, 0, way) == "+6"
+
+
+def test_a_fast_run_takes_the_way_read_now_that_pairs_with_the_planned_one() -> None:
+    """Generated angled maze 27, PID, both seeds: the fast run's way at P2_1 was held 41
+    degrees off the way read now (-90 against -49; the map was graded correct: it places
+    points, not angles). Sent by the map's angle, the turn took another line and the run
+    ended ``lost``. Where no way read lies within 15 degrees of the map's, the point's
+    ways and those read now pair in order round it: the planned way is the one read in
+    its place. A way read within 15 degrees keeps the map's measured angle (the turn
+    finds the line near it); exploring, the map's angle stands."""
+    from linefollow_sim.controller.way_angles import leave_token
+
+    nav = _nav(True)
+    way = direction_value(math.radians(90.0 + 62.0))  # held 62 degrees left of north
+    nav.ways[0] = {way, 4}
+    nav.driven[0] = {way, 4}
+    nav._now = frozenset({"+109"})  # the one way read now besides the way back
+    nav._plan = [0, 1]
+    assert leave_token(nav, 0, way) == "+109"
+    nav.direction, nav._now = 2, frozenset({"+70"})  # within 15: the map's angle, measured
+    assert leave_token(nav, 0, way) == "+62"
+    nav.direction, nav._now = 2, frozenset({"-109"})  # on the other side: no pairing
+    assert leave_token(nav, 0, way) == "+62"
+    nav.direction, nav._now, nav._plan = 2, frozenset({"+109"}), None
+    assert leave_token(nav, 0, way) == "+62"

@@ -685,6 +685,29 @@ def way_token(turn_rad: float, ways: frozenset, tolerance_rad: float = TOKEN_AXI
     return angle_way(turn_rad)
 
 
+def _read_values(direction: float, ways: frozenset) -> dict:
+    """{Direction: way} of the ways read by a robot heading along ``direction``."""
+    read: dict = {}
+    for w in ways:
+        read[absolute_value(direction, w)] = w
+    return read
+
+
+def read_now(nav, n: int, heading: float, direction: float) -> str | None:  # noqa: ANN001
+    """The map's way ``direction`` out of point ``n`` as the robot, arrived heading along
+    ``heading``, reads it now: the point's ways and those read paired in their order
+    round it (:func:`match_ways`, each pair within 50 degrees); None where they do not
+    pair. The fast run's way where the map holds it 20-50 degrees off what is read now,
+    which its angle's token would miss."""
+    read = _read_values(heading, nav._now)
+    pairing = match_ways(nav.ways[n], set(read) | {opposite_value(heading)})
+    if pairing is not None:
+        for value, stored in pairing.items():
+            if stored == direction and value in read:
+                return read[value]
+    return None
+
+
 def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) -> dict:  # noqa: ANN001, E501
     """On a maze with angled ways, arrived at point ``n`` (``known``: along an edge driven
     before) reading ``ways`` (their Directions ``outs``, the way back included): anchor
@@ -698,9 +721,7 @@ def settle_arrival(nav, n: int, prev: int, known, ways: frozenset, outs: set) ->
     was misread from the other side). A new point keeps its reading."""
     direction = nav.direction
     back = opposite_value(direction)
-    read: dict = {}
-    for w in ways:
-        read[absolute_value(direction, w)] = w
+    read = _read_values(direction, ways)
     if nav.ways[n] is outs:  # a new point: its ways are this reading
         return read
     pairing = match_ways(nav.ways[n], outs)
@@ -762,7 +783,10 @@ def leave_token(nav, n: int, direction: float) -> str:  # noqa: ANN001 - Mapping
     """The way to ask the mission for, leaving point ``n`` along the map's ``direction``
     (the robot heading along ``nav.direction``): a way driven before by its measured
     angle (:func:`way_token`), else as the robot reads it now (the pairing of
-    :func:`settle_arrival`), else by the map's angle."""
+    :func:`settle_arrival`), else by the map's angle. On the fast run (every way of the
+    plan driven) a right-angle way read within 15 degrees of the measured angle is taken
+    as read, and where no way read lies within 15 degrees of it, the way read that pairs
+    with it (:func:`read_now`)."""
     turn = turn_between(nav.direction, direction)
     nav._arrived = (nav.direction, nav._quarters)  # (choose_again turns from here)
     nav._quarters += turn / QUARTER
@@ -776,7 +800,10 @@ def leave_token(nav, n: int, direction: float) -> str:  # noqa: ANN001 - Mapping
             # lie nearer than twice WAY_TOLERANCE_RAD: a right-angle way read now within
             # it is the way planned, taken as read (an angle token's turn looks for a line
             # near its angle, and past a phantom may take another).
-            return way_token(turn, nav._now, WAY_TOLERANCE_RAD)
+            token = way_token(turn, nav._now, WAY_TOLERANCE_RAD)
+            if nearest_way(token, nav._now) is not None:
+                return token  # a way read within 15 degrees: the turn finds its line
+            return read_now(nav, n, nav._arrived[0], direction) or token
         return way_token(turn, nav._now)
     return token
 
